@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.16)
+project(dec_course LANGUAGES CXX)
+
+# One build for the framework, the exercises (student and reference), the programs, the grader
+# and the tests. Every program lands in <build>/bin.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+option(DEC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(DEC_BUILD_VIEWER "Build the OpenGL viewer" ON)
+option(DEC_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when it is installed" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+include(cmake/Cholmod.cmake)
+
+add_subdirectory(framework)
+include(cmake/Exercises.cmake)
+add_subdirectory(apps)
+add_subdirectory(grader)
+if(DEC_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,3 @@
+#include "BuildFlavor.h"
+
+bool dec::isReferenceBuild() { return false; }

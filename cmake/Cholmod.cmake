@@ -1,0 +1,15 @@
+# SuiteSparse's CHOLMOD, when installed, backs large sparse Cholesky factorizations; otherwise
+# Eigen's SimplicialLDLT does all of them. The configure step says which.
+set(DEC_HAVE_CHOLMOD OFF)
+if(DEC_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    set(DEC_HAVE_CHOLMOD ON)
+  endif()
+endif()
+if(DEC_HAVE_CHOLMOD)
+  message(STATUS "Sparse Cholesky: CHOLMOD (${CHOLMOD_LIBRARY}) for large systems, Eigen SimplicialLDLT for small ones")
+else()
+  message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT only (CHOLMOD not found; apt-get install libsuitesparse-dev to use it)")
+endif()

@@ -1,0 +1,103 @@
+#pragma once
+// Sparse and dense linear algebra over Eigen, for T = double and T = std::complex<double>,
+// under the names the exercises use. Sparse Cholesky runs on CHOLMOD when the build found it
+// (and the system is large enough for it to pay off), on Eigen's SimplicialLDLT otherwise.
+
+#include <dec/Types.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dec {
+
+template <class T> using SparseMatrix = Eigen::SparseMatrix<T>;        // column-major, int indices
+template <class T> using DenseMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <class T> using DenseVector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+template <class T> using Triplet = Eigen::Triplet<T>;
+
+// Keeps T from being deduced from a right-hand side, so a DenseVector can be passed where a
+// DenseMatrix is expected.
+template <class T> struct NoDeduce { using type = T; };
+template <class T> using RightHandSide = typename NoDeduce<DenseMatrix<T>>::type;
+
+// Thrown when a factorization or solve fails (singular or indefinite matrix, size mismatch).
+class LinearAlgebraError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+enum class CholeskyBackend { Automatic, EigenLDLT, Cholmod };
+
+// Which backend the build has, and which one Automatic picks for a system of n unknowns.
+bool cholmodAvailable();
+CholeskyBackend chooseCholeskyBackend(long n);
+std::string backendName(CholeskyBackend backend);
+
+// x = A⁻¹ b for a general square A (sparse LU); the notes' generic solve.
+template <class T> DenseMatrix<T> solve(const SparseMatrix<T>& A, const RightHandSide<T>& b);
+// x = A⁻¹ b for symmetric (Hermitian) positive definite A: sparse Cholesky.
+template <class T> DenseMatrix<T> solvePositiveDefinite(const SparseMatrix<T>& A, const RightHandSide<T>& b);
+// x = A⁻¹ b for a square, possibly indefinite or nonsymmetric A: sparse LU.
+template <class T> DenseMatrix<T> solveSquare(const SparseMatrix<T>& A, const RightHandSide<T>& b);
+
+// A factorization computed once and reused for many right-hand sides.
+template <class T>
+class SparseFactor {
+public:
+    enum class Kind { Cholesky, LU };
+
+    SparseFactor();
+    ~SparseFactor();
+    SparseFactor(SparseFactor&&) noexcept;
+    SparseFactor& operator=(SparseFactor&&) noexcept;
+
+    // Factor A: Cholesky (A symmetric/Hermitian positive definite) or LU (any square A).
+    void build(const SparseMatrix<T>& A, Kind kind = Kind::Cholesky,
+               CholeskyBackend backend = CholeskyBackend::Automatic);
+    bool empty() const;
+    long size() const;
+    Kind kind() const;
+    CholeskyBackend backend() const;  // the Cholesky backend in use (EigenLDLT for LU)
+
+    DenseMatrix<T> solve(const RightHandSide<T>& b) const;
+
+    // Number of factorizations performed by all SparseFactor<T> objects so far.
+    static long factorizationCount();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The notes' names for solving with a prefactored matrix.
+template <class T> DenseMatrix<T> backsolve(const SparseFactor<T>& factor, const RightHandSide<T>& b);
+template <class T> DenseMatrix<T> backsolvePositiveDefinite(const SparseFactor<T>& factor, const RightHandSide<T>& b);
+
+// Identity, diagonal and sparse-from-triplets helpers.
+template <class T> SparseMatrix<T> identity(long n);
+template <class T> SparseMatrix<T> diagonal(const DenseVector<T>& d);
+template <class T> SparseMatrix<T> fromTriplets(long rows, long cols, const std::vector<Triplet<T>>& t);
+
+// Frobenius norm of a sparse matrix, and the largest absolute entry (0 for an empty matrix).
+template <class T> double frobeniusNorm(const SparseMatrix<T>& A);
+template <class T> double maxAbs(const SparseMatrix<T>& A);
+
+// ⟨u, v⟩ = Σ conj(uᵢ) vᵢ and the 2-norm, for vectors stored as n×1 matrices.
+template <class T> T inner(const DenseMatrix<T>& u, const DenseMatrix<T>& v);
+template <class T> double norm(const DenseMatrix<T>& u);
+
+// Coding 10 (ch07): the eigen-residual r = A y − (yᴴ A y) y of a unit vector y.
+template <class T> DenseMatrix<T> residual(const SparseMatrix<T>& A, const DenseMatrix<T>& x);
+
+// Coding 9, 11, 13 (ch07): the eigenvector of the smallest eigenvalue of A orthogonal to the
+// constant vector, by inverse power iteration started from x (mean removed every step, A
+// prefactored once). Returns a unit vector. Iterates until ‖residual‖ < tolerance.
+template <class T>
+DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, double tolerance = 1e-10,
+                           int maxIterations = 1000);
+
+}  // namespace dec

@@ -1,0 +1,218 @@
+#include <dec/LinearAlgebra.h>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#ifdef DEC_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <atomic>
+#include <cmath>
+
+namespace dec {
+
+bool cholmodAvailable()
+{
+#ifdef DEC_HAVE_CHOLMOD
+    return true;
+#else
+    return false;
+#endif
+}
+
+// Measured on the project's benchmark machine: Eigen's simplicial LDLT wins below roughly 50k
+// unknowns (100k triangles), CHOLMOD's supernodal factorization above.
+CholeskyBackend chooseCholeskyBackend(long n)
+{
+    return cholmodAvailable() && n >= 50000 ? CholeskyBackend::Cholmod : CholeskyBackend::EigenLDLT;
+}
+
+std::string backendName(CholeskyBackend backend)
+{
+    switch (backend) {
+    case CholeskyBackend::EigenLDLT: return "eigen-ldlt";
+    case CholeskyBackend::Cholmod: return "cholmod-supernodal";
+    case CholeskyBackend::Automatic: break;
+    }
+    return cholmodAvailable() ? "automatic (eigen-ldlt below 50000 unknowns, cholmod-supernodal above)" : "eigen-ldlt";
+}
+
+namespace {
+
+template <class T> std::atomic<long>& factorizationCounter()
+{
+    static std::atomic<long> count{0};
+    return count;
+}
+
+void requireSquare(long rows, long cols, const char* what)
+{
+    if (rows != cols)
+        throw LinearAlgebraError(std::string(what) + ": the matrix is " + std::to_string(rows) + "x" + std::to_string(cols) +
+                                 ", not square");
+}
+
+void requireRows(long matrixRows, long rhsRows, const char* what)
+{
+    if (matrixRows != rhsRows)
+        throw LinearAlgebraError(std::string(what) + ": the right-hand side has " + std::to_string(rhsRows) +
+                                 " rows, the matrix " + std::to_string(matrixRows));
+}
+
+template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
+{
+    if (!x.allFinite()) throw LinearAlgebraError(std::string(what) + ": the solution is not finite (singular matrix?)");
+}
+
+}  // namespace
+
+template <class T>
+struct SparseFactor<T>::Impl {
+    Kind kind = Kind::Cholesky;
+    CholeskyBackend backend = CholeskyBackend::EigenLDLT;
+    long n = 0;
+    Eigen::SimplicialLDLT<SparseMatrix<T>> ldlt;
+    Eigen::SparseLU<SparseMatrix<T>, Eigen::COLAMDOrdering<int>> lu;
+#ifdef DEC_HAVE_CHOLMOD
+    Eigen::CholmodSupernodalLLT<SparseMatrix<T>> cholmod;
+#endif
+};
+
+template <class T> SparseFactor<T>::SparseFactor() = default;
+template <class T> SparseFactor<T>::~SparseFactor() = default;
+template <class T> SparseFactor<T>::SparseFactor(SparseFactor&&) noexcept = default;
+template <class T> SparseFactor<T>& SparseFactor<T>::operator=(SparseFactor&&) noexcept = default;
+
+template <class T>
+void SparseFactor<T>::build(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend)
+{
+    requireSquare(A.rows(), A.cols(), "SparseFactor::build");
+    auto impl = std::make_unique<Impl>();
+    impl->kind = kind;
+    impl->n = A.rows();
+    ++factorizationCounter<T>();
+    if (kind == Kind::LU) {
+        impl->lu.compute(A);
+        if (impl->lu.info() != Eigen::Success)
+            throw LinearAlgebraError("LU factorization failed: the matrix is singular (" + impl->lu.lastErrorMessage() + ")");
+    } else {
+        impl->backend = backend == CholeskyBackend::Automatic ? chooseCholeskyBackend(A.rows()) : backend;
+#ifdef DEC_HAVE_CHOLMOD
+        if (impl->backend == CholeskyBackend::Cholmod) {
+            impl->cholmod.compute(A);
+            if (impl->cholmod.info() != Eigen::Success)
+                throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
+        }
+#else
+        if (impl->backend == CholeskyBackend::Cholmod) impl->backend = CholeskyBackend::EigenLDLT;
+#endif
+        if (impl->backend == CholeskyBackend::EigenLDLT) {
+            impl->ldlt.compute(A);
+            if (impl->ldlt.info() != Eigen::Success)
+                throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
+        }
+    }
+    impl_ = std::move(impl);
+}
+
+template <class T> bool SparseFactor<T>::empty() const { return !impl_; }
+template <class T> long SparseFactor<T>::size() const { return impl_ ? impl_->n : 0; }
+template <class T> typename SparseFactor<T>::Kind SparseFactor<T>::kind() const { return impl_ ? impl_->kind : Kind::Cholesky; }
+template <class T> CholeskyBackend SparseFactor<T>::backend() const { return impl_ ? impl_->backend : CholeskyBackend::EigenLDLT; }
+template <class T> long SparseFactor<T>::factorizationCount() { return factorizationCounter<T>().load(); }
+
+template <class T>
+DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
+{
+    if (!impl_) throw LinearAlgebraError("backsolve: the factor has not been built");
+    requireRows(impl_->n, b.rows(), "backsolve");
+    DenseMatrix<T> x;
+    if (impl_->kind == Kind::LU) {
+        x = impl_->lu.solve(b);
+    } else {
+#ifdef DEC_HAVE_CHOLMOD
+        if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmod.solve(b);
+        else
+#endif
+            x = impl_->ldlt.solve(b);
+    }
+    requireFinite(x, "backsolve");
+    return x;
+}
+
+template <class T> DenseMatrix<T> backsolve(const SparseFactor<T>& factor, const RightHandSide<T>& b) { return factor.solve(b); }
+template <class T> DenseMatrix<T> backsolvePositiveDefinite(const SparseFactor<T>& factor, const RightHandSide<T>& b)
+{
+    return factor.solve(b);
+}
+
+template <class T> DenseMatrix<T> solveSquare(const SparseMatrix<T>& A, const RightHandSide<T>& b)
+{
+    SparseFactor<T> f;
+    f.build(A, SparseFactor<T>::Kind::LU);
+    return f.solve(b);
+}
+template <class T> DenseMatrix<T> solve(const SparseMatrix<T>& A, const RightHandSide<T>& b) { return solveSquare<T>(A, b); }
+template <class T> DenseMatrix<T> solvePositiveDefinite(const SparseMatrix<T>& A, const RightHandSide<T>& b)
+{
+    SparseFactor<T> f;
+    f.build(A, SparseFactor<T>::Kind::Cholesky);
+    return f.solve(b);
+}
+
+template <class T> SparseMatrix<T> identity(long n)
+{
+    SparseMatrix<T> I(n, n);
+    I.setIdentity();
+    return I;
+}
+
+template <class T> SparseMatrix<T> diagonal(const DenseVector<T>& d)
+{
+    SparseMatrix<T> D(d.size(), d.size());
+    D.reserve(Eigen::VectorXi::Ones(d.size()));
+    for (Eigen::Index i = 0; i < d.size(); ++i) D.insert(i, i) = d[i];
+    D.makeCompressed();
+    return D;
+}
+
+template <class T> SparseMatrix<T> fromTriplets(long rows, long cols, const std::vector<Triplet<T>>& t)
+{
+    SparseMatrix<T> A(rows, cols);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+}
+
+template <class T> double frobeniusNorm(const SparseMatrix<T>& A) { return A.norm(); }
+
+template <class T> double maxAbs(const SparseMatrix<T>& A)
+{
+    double m = 0.0;
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (typename SparseMatrix<T>::InnerIterator it(A, k); it; ++it) m = std::max(m, static_cast<double>(std::abs(it.value())));
+    return m;
+}
+
+template <class T> T inner(const DenseMatrix<T>& u, const DenseMatrix<T>& v) { return (u.adjoint() * v)(0, 0); }
+template <class T> double norm(const DenseMatrix<T>& u) { return u.norm(); }
+
+#define DEC_INSTANTIATE(T)                                                                               \
+    template class SparseFactor<T>;                                                                      \
+    template DenseMatrix<T> backsolve<T>(const SparseFactor<T>&, const RightHandSide<T>&);               \
+    template DenseMatrix<T> backsolvePositiveDefinite<T>(const SparseFactor<T>&, const RightHandSide<T>&); \
+    template DenseMatrix<T> solve<T>(const SparseMatrix<T>&, const RightHandSide<T>&);                   \
+    template DenseMatrix<T> solveSquare<T>(const SparseMatrix<T>&, const RightHandSide<T>&);             \
+    template DenseMatrix<T> solvePositiveDefinite<T>(const SparseMatrix<T>&, const RightHandSide<T>&);   \
+    template SparseMatrix<T> identity<T>(long);                                                          \
+    template SparseMatrix<T> diagonal<T>(const DenseVector<T>&);                                         \
+    template SparseMatrix<T> fromTriplets<T>(long, long, const std::vector<Triplet<T>>&);                \
+    template double frobeniusNorm<T>(const SparseMatrix<T>&);                                            \
+    template double maxAbs<T>(const SparseMatrix<T>&);                                                   \
+    template T inner<T>(const DenseMatrix<T>&, const DenseMatrix<T>&);                                   \
+    template double norm<T>(const DenseMatrix<T>&);
+
+DEC_INSTANTIATE(double)
+DEC_INSTANTIATE(Complex)
+#undef DEC_INSTANTIATE
+
+}  // namespace dec

@@ -1,0 +1,1 @@
+# grader (engine to come)
