@@ -60,7 +60,7 @@ struct CheckOutcome {
 
 struct CheckKind {
     std::string name;
-    std::string task;     // the runner task run on every mesh of the test
+    std::string task;     // the runner task run on every mesh of the test ("": the test's params.task)
     std::string summary;  // one line for `grade --list-checks` and the spec documentation
     std::vector<ParamSpec> params;
     MeshRequirement requirement = MeshRequirement::Any;

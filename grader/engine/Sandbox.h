@@ -1,0 +1,40 @@
+#pragma once
+// Starting a runner under limits. The child gets its own session and process group, a scratch
+// directory as its working directory and its only writable place, CPU, memory, file-size and
+// process limits, no new processes, an unprivileged user when the judge runs as root, and —
+// where the kernel offers Landlock — no access to the file system beyond the system libraries,
+// its own executable and the scratch directory (so it cannot read solutions/ or the specs, run
+// another program, or signal the judge). The judge waits with a wall-clock limit and kills the
+// whole process group afterwards.
+
+#include <string>
+#include <vector>
+
+namespace dec::grader {
+
+struct SandboxLimits {
+    double wallSeconds = 20.0;
+    double cpuSeconds = 20.0;
+    long memoryMegabytes = 2048;   // address space
+    long fileMegabytes = 256;      // largest file the runner may write
+    std::size_t capturedBytes = 8192;  // of stdout and of stderr, kept for the report
+};
+
+struct SandboxResult {
+    enum class Ending { Exited, Signalled, WallTimeout, StartFailed };
+    Ending ending = Ending::StartFailed;
+    int code = 0;  // exit status or signal number
+    double wallSeconds = 0.0;
+    double cpuSeconds = 0.0;
+    long maxRssKilobytes = 0;
+    std::string capturedStdout, capturedStderr;  // truncated
+    std::string startError;                      // when StartFailed
+};
+
+// What the sandbox could enforce on this system, for the report ("landlock ABI 6, uid nobody").
+std::string sandboxCapabilities();
+
+// Runs `argv` (argv[0] an absolute path to the executable) in `scratch`, which must exist.
+SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::string& scratch, const SandboxLimits& limits);
+
+}  // namespace dec::grader
