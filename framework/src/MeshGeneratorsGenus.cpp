@@ -2,6 +2,7 @@
 
 #include <dec/MeshGenerators.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>

@@ -6,6 +6,7 @@
 #include <dec/MeshGenerators.h>
 #include <dec/MeshIO.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
