@@ -144,6 +144,8 @@ TEST_CASE("generators are deterministic and seeds matter", "[generate]")
     writeOBJ(m, path);
     const Mesh back = loadMesh(path);
     REQUIRE(back.nVertices() == m.nVertices());
-    for (Vertex v : m.vertices()) CHECK(back.position[back.vertex(v.index())] == v.position());
+    int changed = 0;
+    for (Vertex v : m.vertices()) changed += back.position[back.vertex(v.index())] != v.position();
+    CHECK(changed == 0);
     std::remove(path.c_str());
 }
