@@ -44,6 +44,7 @@ int run(const std::vector<std::string>& argv)
             words.push_back(argv[i]);
         }
     }
+    if (words.empty()) throw dec::cli::UsageError("name a mesh kind");
     if (output.empty()) throw dec::cli::UsageError("name the output file with -o OUT.obj");
     dec::Mesh mesh;
     try {
