@@ -92,7 +92,7 @@ int main(int argc, char** argv)
     try {
         return command->run(rest);
     } catch (const dec::cli::UsageError& e) {
-        std::cerr << "dec " << command->name << ": " << e.what() << "\n\n" << command->usage;
+        std::cerr << "dec " << command->name << ": " << e.what() << " (see `dec " << command->name << " --help`)\n";
         return 2;
     } catch (const dec::NotImplemented& e) {
         std::cerr << "not implemented: " << e.exercise() << '\n';
