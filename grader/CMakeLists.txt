@@ -46,13 +46,27 @@ file(GENERATE OUTPUT ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/grader-units.json CONTENT
 if(DEC_HAVE_SOLUTIONS)
   dec_add_runner(grade-runner-reference reference)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/GraderKit.cmake)
+dec_write_grader_kit(${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/grader-kit.json ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 
 # Judge side.
 file(GLOB DEC_GRADER_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cpp)
-add_library(dec_grader_engine STATIC engine/CheckRegistry.cpp engine/Spec.cpp engine/Sandbox.cpp engine/Judge.cpp engine/Report.cpp)
+add_library(dec_grader_engine STATIC engine/CheckRegistry.cpp engine/Spec.cpp engine/Sandbox.cpp engine/Judge.cpp engine/Report.cpp
+            engine/GraderKit.cpp engine/SubmissionBuild.cpp engine/Batch.cpp engine/StudentSpec.cpp)
 target_link_libraries(dec_grader_engine PUBLIC dec_grader_data)
 add_library(dec_grader_checks OBJECT ${DEC_GRADER_CHECK_SOURCES})
 target_link_libraries(dec_grader_checks PRIVATE dec_grader_engine)
 add_executable(grade grade/main.cpp $<TARGET_OBJECTS:dec_grader_checks>)
 target_link_libraries(grade PRIVATE dec_grader_engine dec_app_common)
 target_compile_definitions(grade PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# Everything `grade` needs (the judge, every runner and so every unit's objects), for builds that
+# only grade: `cmake --build build --target grading`.
+add_custom_target(grading)
+add_dependencies(grading grade grade-runner-student)
+if(DEC_HAVE_SOLUTIONS)
+  add_dependencies(grading grade-runner-reference)
+  foreach(_id ${DEC_UNITS})
+    add_dependencies(grading grade-runner-isolated-${_id})
+  endforeach()
+endif()

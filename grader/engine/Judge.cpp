@@ -129,6 +129,7 @@ std::string statusName(Status s)
     case Status::TimedOut: return "timed out";
     case Status::OutOfMemory: return "out of memory";
     case Status::ExitedEarly: return "exited early";
+    case Status::CompileError: return "compile error";
     case Status::SpecError: return "spec error";
     case Status::Skipped: return "skipped";
     case Status::NotRun: return "not run";
@@ -161,14 +162,26 @@ Judge::Judge(JudgeOptions options, const MeshCatalog& meshes) : options_(std::mo
     makeDirectory(options_.workDir);
 }
 
+std::string Judge::unitOf(const TestSpec& test) const
+{
+    for (const auto& [id, labels] : units_)
+        for (const std::string& label : labels)
+            if (label == test.exercise) return id;
+    return {};
+}
+
 std::string Judge::runnerFor(const TestSpec& test, std::string& problem) const
 {
     if (!options_.runnerOverride.empty()) return options_.runnerOverride;
-    if (options_.mode == Mode::Reference) return options_.binDir + "/grade-runner-reference";
-    if (options_.mode == Mode::Cumulative) return options_.binDir + "/grade-runner-student";
-    for (const auto& [id, labels] : units_)
-        for (const std::string& label : labels)
-            if (label == test.exercise) return options_.binDir + "/grade-runner-isolated-" + id;
+    auto located = [&](const std::string& name) {
+        const std::string own = options_.submissionBinDir + "/" + name;
+        if (!options_.submissionBinDir.empty() && access(own.c_str(), X_OK) == 0) return own;
+        return options_.binDir + "/" + name;
+    };
+    if (options_.mode == Mode::Reference) return located("grade-runner-reference");
+    if (options_.mode == Mode::Cumulative) return located("grade-runner-student");
+    const std::string unit = unitOf(test);
+    if (!unit.empty()) return located("grade-runner-isolated-" + unit);
     problem = "no exercise unit is marked TODO(" + test.exercise + "); check the test's \"exercise\" field";
     return {};
 }

@@ -13,7 +13,7 @@
 
 namespace dec::grader {
 
-enum class Status { Passed, Failed, NotImplemented, Crashed, TimedOut, OutOfMemory, ExitedEarly, SpecError, Skipped, NotRun };
+enum class Status { Passed, Failed, NotImplemented, Crashed, TimedOut, OutOfMemory, ExitedEarly, CompileError, SpecError, Skipped, NotRun };
 std::string statusName(Status s);  // "passed", "not implemented", "timed out", ...
 
 enum class Mode { Reference, Isolated, Cumulative };
@@ -44,6 +44,7 @@ struct TestResult {
 struct JudgeOptions {
     Mode mode = Mode::Isolated;
     std::string binDir;   // where the runner programs are
+    std::string submissionBinDir;  // batch grading: runners built for one submission, tried before binDir
     std::string root;     // repository root (meshes, specs)
     std::string workDir;  // scratch space, one folder per runner call
     std::vector<std::string> meshOverride;  // --mesh: run on these instead of the spec's meshes
@@ -60,6 +61,9 @@ public:
 
     // Runs one test; never throws for anything a runner does.
     TestResult run(const AssignmentSpec& spec, const TestSpec& test);
+
+    // The id of the exercise unit a test grades (the unit marked TODO(test.exercise)), or "".
+    std::string unitOf(const TestSpec& test) const;
 
     // Set from a signal handler: tests not yet started are reported as "not run".
     static std::atomic<bool>& interrupted();

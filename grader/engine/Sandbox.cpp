@@ -87,8 +87,8 @@ void allow(int ruleset, const char* path, std::uint64_t access)
 }
 
 // In the child, before exec: the runner may read the system libraries, execute only itself
-// (and the dynamic loader), and do anything inside its scratch directory.
-bool restrictFileSystem(const std::string& executable, const std::string& scratch)
+// (and the dynamic loader), and do anything inside its scratch directory; `access` adds to that.
+bool restrictFileSystem(const std::string& executable, const std::string& scratch, const SandboxAccess& access)
 {
     const int abi = landlockAbi();
     if (abi <= 0) return false;
@@ -103,6 +103,8 @@ bool restrictFileSystem(const std::string& executable, const std::string& scratc
     for (const char* path : {"/lib", "/lib64", "/usr/lib", "/usr/lib64", "/lib32", "/usr/libexec"})
         allow(ruleset, path, read | LANDLOCK_ACCESS_FS_EXECUTE);
     allow(ruleset, executable.c_str(), LANDLOCK_ACCESS_FS_READ_FILE | LANDLOCK_ACCESS_FS_EXECUTE);
+    for (const std::string& path : access.readable) allow(ruleset, path.c_str(), read);
+    for (const std::string& path : access.executable) allow(ruleset, path.c_str(), read | LANDLOCK_ACCESS_FS_EXECUTE);
     allow(ruleset, scratch.c_str(), attr.handled_access_fs & ~LANDLOCK_ACCESS_FS_EXECUTE);
     const bool ok = syscall(SYS_landlock_restrict_self, ruleset, 0) == 0;
     close(ruleset);
@@ -131,17 +133,21 @@ struct Unprivileged {
     gid_t gid = 0;
 };
 
-// When the judge is root (as on Gradescope), runners run as `nobody`.
+// When the judge is root (as on Gradescope), runners run as `nobody`. Looked up once: getpwnam
+// is not thread-safe and batch grading starts runners from several threads.
 Unprivileged unprivilegedUser()
 {
-    Unprivileged u;
-    if (geteuid() != 0) return u;
-    if (const passwd* pw = getpwnam("nobody")) {
-        u.active = true;
-        u.uid = pw->pw_uid;
-        u.gid = pw->pw_gid;
-    }
-    return u;
+    static const Unprivileged user = [] {
+        Unprivileged u;
+        if (geteuid() != 0) return u;
+        if (const passwd* pw = getpwnam("nobody")) {
+            u.active = true;
+            u.uid = pw->pw_uid;
+            u.gid = pw->pw_gid;
+        }
+        return u;
+    }();
+    return user;
 }
 
 [[noreturn]] void childFail(int pipe, const char* step)
@@ -164,9 +170,21 @@ std::string sandboxCapabilities()
     return s;
 }
 
-SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::string& scratch, const SandboxLimits& limits)
+SandboxAccess compilerAccess(std::vector<std::string> readable, const std::string& scratch)
+{
+    SandboxAccess access;
+    access.allowProcesses = true;
+    access.readable = std::move(readable);
+    access.executable = {"/usr/bin", "/bin"};
+    access.environment = {"TMPDIR=" + scratch};
+    return access;
+}
+
+SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::string& scratch, const SandboxLimits& limits,
+                           const SandboxAccess& access)
 {
     SandboxResult result;
+    landlockAbi();  // determined here, not in the child (the judge may have other threads)
     const Unprivileged user = unprivilegedUser();
     if (user.active && chown(scratch.c_str(), user.uid, user.gid) != 0) {
         result.startError = "cannot hand the scratch directory to nobody: " + std::string(strerror(errno));
@@ -176,10 +194,12 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    const std::string home = "HOME=" + scratch;
-    char* env[] = {const_cast<char*>("PATH=/usr/bin:/bin"), const_cast<char*>("LANG=C"),
-                   const_cast<char*>("OPENBLAS_NUM_THREADS=1"), const_cast<char*>("OMP_NUM_THREADS=1"),
-                   const_cast<char*>(home.c_str()), nullptr};
+    std::vector<std::string> environment = {"PATH=/usr/bin:/bin", "LANG=C", "OPENBLAS_NUM_THREADS=1", "OMP_NUM_THREADS=1",
+                                            "HOME=" + scratch};
+    environment.insert(environment.end(), access.environment.begin(), access.environment.end());
+    std::vector<char*> env;
+    for (const std::string& e : environment) env.push_back(const_cast<char*>(e.c_str()));
+    env.push_back(nullptr);
     const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
     const rlim_t memory = static_cast<rlim_t>(limits.memoryMegabytes) << 20;
     const rlim_t fileSize = static_cast<rlim_t>(limits.fileMegabytes) << 20;
@@ -222,10 +242,10 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
         limit(RLIMIT_FSIZE, fileSize, fileSize);
         limit(RLIMIT_CORE, 0, 0);
         limit(RLIMIT_NOFILE, 64, 64);
-        if (geteuid() != 0) limit(RLIMIT_NPROC, 0, 0);  // no fork, no threads (root ignores it)
+        if (geteuid() != 0 && !access.allowProcesses) limit(RLIMIT_NPROC, 0, 0);  // no fork, no threads (root ignores it)
         prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
-        restrictFileSystem(argv[0], scratch);
-        execve(argv[0].c_str(), args.data(), env);
+        restrictFileSystem(argv[0], scratch, access);
+        execve(argv[0].c_str(), args.data(), env.data());
         childFail(report[1], "exec");
     }
     close(report[1]);

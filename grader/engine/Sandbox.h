@@ -34,7 +34,21 @@ struct SandboxResult {
 // What the sandbox could enforce on this system, for the report ("landlock ABI 6, uid nobody").
 std::string sandboxCapabilities();
 
+// What a sandboxed program may do beyond a runner's rights (read the system libraries, execute
+// only itself, start no process). The compiler of batch grading needs more, and no more than that.
+struct SandboxAccess {
+    bool allowProcesses = false;          // fork and exec (a compiler driver starts cc1plus, as, ld)
+    std::vector<std::string> readable;    // extra trees or files it may read
+    std::vector<std::string> executable;  // extra trees or files whose programs it may run
+    std::vector<std::string> environment; // extra VAR=value entries
+};
+
+// The toolchain's rights: run the programs in /usr/bin and /bin, read `readable` (include
+// folders, object files), keep temporary files in the scratch directory.
+SandboxAccess compilerAccess(std::vector<std::string> readable, const std::string& scratch);
+
 // Runs `argv` (argv[0] an absolute path to the executable) in `scratch`, which must exist.
-SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::string& scratch, const SandboxLimits& limits);
+SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::string& scratch, const SandboxLimits& limits,
+                           const SandboxAccess& access = {});
 
 }  // namespace dec::grader

@@ -1,9 +1,11 @@
 // `grade`: the judge. Loads the specs, runs each selected test's runner in the sandbox, checks
 // the results and reports them. It links no exercise code.
 
+#include "../engine/Batch.h"
 #include "../engine/Judge.h"
 #include "../engine/Report.h"
 #include "../engine/Spec.h"
+#include "../engine/StudentSpec.h"
 
 #include <grader/Check.h>
 
@@ -56,7 +58,19 @@ const char* kUsage =
     "  --keep-work          keep the runners' scratch folders\n"
     "  --root DIR           the project tree (default: the one this program was built from)\n"
     "  --verbose            show timings, passing messages and the programs' output\n"
-    "  --runner FILE        use this runner program for every test (for testing the grader)\n"
+    "  --runner FILE        use this runner program for every test (for testing the grader)\n\n"
+    "Grading submissions (instructors; each submission is a folder laid out like assignments/, or\n"
+    "holding just some of its files: whatever is missing counts as the untouched stub):\n"
+    "  --submission DIR     build and grade this one submission (with --json, --summary as usual)\n"
+    "  --batch DIR          build and grade every folder in DIR, one submission each\n"
+    "  --jobs N             grade N submissions at once (default 1)\n"
+    "  --json-dir DIR       per submission, NAME.json (Gradescope) and NAME.summary.json (default\n"
+    "                       ./batch-results); written as each submission finishes\n"
+    "  --csv FILE           one row per submission: total, maximum, one score per assignment\n"
+    "                       (default JSON-DIR/grades.csv), rewritten after each submission\n"
+    "  --resume             skip submissions that already have results in the JSON folder\n"
+    "  --kit FILE           the build's grader kit (default: grader-kit.json beside this program)\n"
+    "  --strip-hidden SPEC  print SPEC without the tests that are not visible (for a student release)\n"
     "Exit status: 0 when every selected test passed, 1 when some did not, 2 on a usage or spec error.\n";
 
 std::string selfDirectory()
@@ -120,8 +134,8 @@ int main(int argc, char** argv)
     try {
         const dec::cli::Arguments args(
             argList, {"--assignment", "--test", "--spec", "--mesh", "--json", "--summary", "--seed", "--root", "--work", "--time-scale",
-             "--runner"},
-            {"--reference", "--isolated", "--cumulative", "--list", "--list-checks", "--verbose", "--keep-work", "--help", "-h"});
+             "--runner", "--batch", "--submission", "--jobs", "--csv", "--json-dir", "--kit", "--strip-hidden"},
+            {"--reference", "--isolated", "--cumulative", "--list", "--list-checks", "--verbose", "--keep-work", "--resume", "--help", "-h"});
         if (args.flag("--help") || args.flag("-h")) {
             std::cout << kUsage;
             return 0;
@@ -137,6 +151,17 @@ int main(int argc, char** argv)
         }
         const std::string root = args.value("--root", DEC_SOURCE_DIR);
         const std::string binDir = selfDirectory();
+        if (args.has("--strip-hidden")) {
+            std::cout << visibleSpecText(args.value("--strip-hidden"), MeshCatalog(root));
+            return 0;
+        }
+        const bool grading = args.has("--batch") || args.has("--submission");
+        if (args.has("--batch") && args.has("--submission")) throw dec::cli::UsageError("choose one of --batch and --submission");
+        if (grading && (args.flag("--reference") || args.has("--runner")))
+            throw dec::cli::UsageError("--batch and --submission grade submissions: --reference and --runner do not apply");
+        for (const char* option : {"--jobs", "--csv", "--json-dir", "--kit"})
+            if (!grading && args.has(option)) throw dec::cli::UsageError(std::string(option) + " needs --batch or --submission");
+        if (args.flag("--resume") && !args.has("--batch")) throw dec::cli::UsageError("--resume needs --batch");
         const bool haveSolutions = isDirectory(root + "/solutions") && access((binDir + "/grade-runner-reference").c_str(), X_OK) == 0;
         const int modeFlags = args.flag("--reference") + args.flag("--isolated") + args.flag("--cumulative");
         if (modeFlags > 1) throw dec::cli::UsageError("choose one of --reference, --isolated and --cumulative");
@@ -206,6 +231,42 @@ int main(int argc, char** argv)
         signal(SIGPIPE, SIG_IGN);
 
         RunInfo info{mode, options.seed, DEC_BUILD_TYPE, dec::backendName(dec::CholeskyBackend::Automatic), sandboxCapabilities()};
+        if (grading) {
+            const GraderKit kit = GraderKit::load(args.value("--kit", binDir + "/grader-kit.json"));
+            const int jobs = static_cast<int>(args.integer("--jobs", 1));
+            if (jobs < 1) throw dec::cli::UsageError("--jobs must be at least 1");
+            const double compileSeconds = 120.0 * options.timeScale;
+            int status = 0;
+            if (args.has("--batch")) {
+                BatchOptions batch;
+                batch.submissionsDir = args.value("--batch");
+                batch.jobs = jobs;
+                batch.jsonDir = args.value("--json-dir", "batch-results");
+                batch.csvPath = args.value("--csv", "");
+                batch.resume = args.flag("--resume");
+                batch.compileSeconds = compileSeconds;
+                batch.judge = options;
+                status = runBatch(batch, kit, selected, meshes, info);
+            } else {
+                JudgeOptions one = options;
+                one.workDir = work + "/submission";
+                const SubmissionOutcome outcome = gradeSubmission(args.value("--submission"), kit, selected, one, meshes, compileSeconds, jobs);
+                info.seconds = outcome.seconds;
+                if (args.has("--json")) writeJsonAtomically(args.value("--json"), submissionResults(outcome, info));
+                if (args.has("--summary")) {
+                    nlohmann::json s = summary(outcome.results, info);
+                    s["notes"] = outcome.notes;
+                    writeJsonAtomically(args.value("--summary"), s);
+                }
+                for (const std::string& note : outcome.notes) std::cout << note << '\n';
+                printTable(std::cout, outcome.results, info, options.verbose);
+                status = 0;
+                for (const TestResult& r : outcome.results)
+                    if (r.status != Status::Passed && r.status != Status::Skipped) status = 1;
+            }
+            if (ownWork) rmdir(work.c_str());
+            return status;
+        }
         Judge judge(options, meshes);
         const auto started = std::chrono::steady_clock::now();
         std::vector<TestResult> results;
