@@ -131,7 +131,9 @@ std::string firstErrors(const std::string& output, const std::string& prefix, st
     std::size_t errors = 0, shownErrors = 0;
     for (std::string line; std::getline(in, line);) {
         for (std::size_t at; !prefix.empty() && (at = line.find(prefix)) != std::string::npos;) line.erase(at, prefix.size());
-        const bool isError = line.find("error:") != std::string::npos || line.find("undefined reference") != std::string::npos;
+        bool isError = false;
+        for (const char* marker : {"error:", "Error:", "undefined reference", "multiple definition"})
+            if (line.find(marker) != std::string::npos) isError = true;
         if (isError) ++errors;
         if (!started && !isError) continue;  // "In file included from", "In function" lines before the first error
         started = true;

@@ -19,3 +19,10 @@ target_compile_definitions(test_grader PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DI
 target_link_libraries(test_grader PRIVATE Catch2::Catch2 dec_grader_engine $<TARGET_OBJECTS:dec_grader_checks>)
 add_dependencies(test_grader grade grade-selftest grade-runner-selftest grade-runner-student)
 catch_discover_tests(test_grader WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+
+# Batch grading is tested with its own grader kit: the runner's tasks plus batch_tasks.cpp, and
+# no prebuilt runners (every runner a test needs is linked from the kit).
+add_library(dec_grader_batch_test_tasks OBJECT batch_tasks.cpp)
+target_link_libraries(dec_grader_batch_test_tasks PRIVATE dec_grader_data)
+dec_write_grader_kit(${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/grader-kit-batchtest.json "" dec_grader_batch_test_tasks)
+add_dependencies(test_grader dec_grader_batch_test_tasks grading)
