@@ -1,5 +1,6 @@
 #include "Batch.h"
 
+#include "Sandbox.h"
 #include "SubmissionBuild.h"
 
 #include <dirent.h>
@@ -260,6 +261,9 @@ int runBatch(const BatchOptions& options, const GraderKit& kit, const std::vecto
     };
     writeCsv();
 
+    if (!fileSystemIsolated())
+        std::cerr << "grade: warning: this kernel has no Landlock, so the compiler and the runners are not kept from reading files; "
+                     "make solutions/ readable by its owner only (chmod -R go-rwx solutions) and grade as root\n";
     Progress progress(names.size(), names.size() - todo.size());
     const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
     progress.start(todo.size(), jobs);

@@ -170,6 +170,8 @@ std::string sandboxCapabilities()
     return s;
 }
 
+bool fileSystemIsolated() { return landlockAbi() > 0; }
+
 SandboxAccess compilerAccess(std::vector<std::string> readable, const std::string& scratch)
 {
     SandboxAccess access;
@@ -185,7 +187,7 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
 {
     SandboxResult result;
     landlockAbi();  // determined here, not in the child (the judge may have other threads)
-    const Unprivileged user = unprivilegedUser();
+    const Unprivileged user = access.keepUser ? Unprivileged{} : unprivilegedUser();
     if (user.active && chown(scratch.c_str(), user.uid, user.gid) != 0) {
         result.startError = "cannot hand the scratch directory to nobody: " + std::string(strerror(errno));
         return result;

@@ -33,11 +33,15 @@ struct SandboxResult {
 
 // What the sandbox could enforce on this system, for the report ("landlock ABI 6, uid nobody").
 std::string sandboxCapabilities();
+// Whether the kernel restricts a sandboxed program's file system access (Landlock).
+bool fileSystemIsolated();
 
 // What a sandboxed program may do beyond a runner's rights (read the system libraries, execute
 // only itself, start no process). The compiler of batch grading needs more, and no more than that.
 struct SandboxAccess {
     bool allowProcesses = false;          // fork and exec (a compiler driver starts cc1plus, as, ld)
+    bool keepUser = false;                // stay root instead of becoming nobody (the linker, which
+                                          // reads reference objects that nobody may not)
     std::vector<std::string> readable;    // extra trees or files it may read
     std::vector<std::string> executable;  // extra trees or files whose programs it may run
     std::vector<std::string> environment; // extra VAR=value entries

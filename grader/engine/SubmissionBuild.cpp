@@ -99,11 +99,15 @@ SandboxLimits toolLimits(double seconds)
     return limits;
 }
 
-// Runs the compiler or linker in the sandbox; "" on success, else its errors.
+// Runs the compiler or linker in the sandbox; "" on success, else its errors. The compiler runs
+// as nobody when the judge is root; the linker keeps the judge's user, for the reference objects
+// may be readable by root alone (as on Gradescope), but still reads only `readable`.
 std::string runTool(const std::vector<std::string>& argv, const std::string& scratch, std::vector<std::string> readable, double seconds,
                     const std::string& output, const char* what)
 {
-    const SandboxResult r = runSandboxed(argv, scratch, toolLimits(seconds), compilerAccess(std::move(readable), scratch));
+    SandboxAccess access = compilerAccess(std::move(readable), scratch);
+    access.keepUser = std::string(what) == "linker";
+    const SandboxResult r = runSandboxed(argv, scratch, toolLimits(seconds), access);
     struct stat info {};
     const bool produced = stat(output.c_str(), &info) == 0 && info.st_size > 0;
     if (r.ending == SandboxResult::Ending::Exited && r.code == 0 && produced) return {};
