@@ -45,18 +45,17 @@ EdgeGroups groupCornersByEdge(const std::vector<std::array<int, 3>>& tris, int n
         for (int c = 0; c < nCorners; ++c) groups.corners[static_cast<std::size_t>(fill[lowEnd(c)]++)] = c;
     }
 
-    // Within one bucket (a vertex's few edges) sort by the upper endpoint and split into runs.
+    // Within one bucket (the corners whose lower endpoint is v) sort by the upper endpoint, ties by
+    // corner id so that edge numbering is deterministic, and split into runs. std::sort keeps this
+    // O(n log n) even for a vertex shared by a huge fan of triangles.
     groups.start.reserve(static_cast<std::size_t>(nCorners) / 2 + 2);
     for (int v = 0; v < nVertices; ++v) {
         int* first = groups.corners.data() + offset[v];
         int* last = groups.corners.data() + offset[v + 1];
-        for (int* i = first + 1; i < last; ++i) {  // insertion sort: buckets hold ~6 corners
-            const int c = *i;
-            const int key = highEnd(c);
-            int* j = i;
-            while (j > first && highEnd(*(j - 1)) > key) { *j = *(j - 1); --j; }
-            *j = c;
-        }
+        std::sort(first, last, [&](int a, int b) {
+            const int ha = highEnd(a), hb = highEnd(b);
+            return ha != hb ? ha < hb : a < b;
+        });
         for (int* i = first; i < last;) {
             int* j = i + 1;
             while (j < last && highEnd(*j) == highEnd(*i)) ++j;
@@ -144,47 +143,67 @@ void checkIndices(const std::vector<std::array<int, 3>>& tris, int nVertices)
     fail(MeshProblemKind::InconsistentOrientation, conflictFaceB, -1, msg.str());
 }
 
+// Checks every edge for duplicate faces, more than two faces and disagreeing orientation. Of each
+// kind, the problem reported is the one a reader of the input meets first: the one whose
+// completing face (the later face of the pair, the third face on the edge) comes earliest.
 void checkEdgeGroups(const std::vector<std::array<int, 3>>& tris, const EdgeGroups& groups)
 {
+    int duplicateA = -1, duplicateB = -1;
+    int nonManifoldGroup = -1, nonManifoldFace = -1;
     int orientationA = -1, orientationB = -1, orientU = -1, orientV = -1;
-    std::string nonManifold;
-    int nonManifoldFace = -1;
+    std::vector<int> byOpposite;
     for (std::size_t g = 0; g + 1 < groups.start.size(); ++g) {
         const int first = groups.start[g], last = groups.start[g + 1];
         const int n = last - first;
         if (n == 1) continue;
-        const int* c = groups.corners.data() + first;
-        for (int i = 0; i < n; ++i) {
-            for (int j = i + 1; j < n; ++j) {
-                if (cornerOpposite(tris, c[i]) == cornerOpposite(tris, c[j])) {
-                    const int a = std::min(c[i], c[j]) / 3, b = std::max(c[i], c[j]) / 3;
-                    fail(MeshProblemKind::DuplicateFace, b, -1,
-                         faceName(b) + " has the same three vertices as " + faceName(a) + " (duplicate face)");
-                }
+        const int* c = groups.corners.data() + first;  // sorted by corner id, hence by face
+        // Two faces on this edge with the same third vertex are the same triangle. Sorting by
+        // that vertex finds them in O(n log n) even when an edge carries very many faces.
+        byOpposite.assign(c, c + n);
+        std::sort(byOpposite.begin(), byOpposite.end(), [&](int x, int y) {
+            const int ox = cornerOpposite(tris, x), oy = cornerOpposite(tris, y);
+            return ox != oy ? ox < oy : x < y;
+        });
+        for (int i = 0; i + 1 < n; ++i) {
+            const int x = byOpposite[static_cast<std::size_t>(i)], y = byOpposite[static_cast<std::size_t>(i) + 1];
+            if (cornerOpposite(tris, x) == cornerOpposite(tris, y) && (duplicateB < 0 || y / 3 < duplicateB)) {
+                duplicateA = x / 3;
+                duplicateB = y / 3;
             }
         }
-        if (n > 2 && nonManifoldFace < 0) {
-            std::ostringstream msg;
-            msg << "non-manifold edge between vertex " << cornerTail(tris, c[0]) << " and vertex " << cornerTip(tris, c[0])
-                << " is shared by " << n << " faces:";
-            for (int i = 0; i < n; ++i) msg << (i ? ", face " : " face ") << c[i] / 3;
-            nonManifold = msg.str();
+        if (n > 2 && (nonManifoldFace < 0 || c[2] / 3 < nonManifoldFace)) {
+            nonManifoldGroup = static_cast<int>(g);
             nonManifoldFace = c[2] / 3;
         }
-        if (n == 2 && orientationA < 0 && cornerTail(tris, c[0]) == cornerTail(tris, c[1])) {
-            orientationA = std::min(c[0], c[1]) / 3;
-            orientationB = std::max(c[0], c[1]) / 3;
+        if (n == 2 && cornerTail(tris, c[0]) == cornerTail(tris, c[1]) && (orientationB < 0 || c[1] / 3 < orientationB)) {
+            orientationA = c[0] / 3;
+            orientationB = c[1] / 3;
             orientU = cornerTail(tris, c[0]);
             orientV = cornerTip(tris, c[0]);
         }
     }
-    if (nonManifoldFace >= 0) fail(MeshProblemKind::NonManifoldEdge, nonManifoldFace, -1, nonManifold);
+    if (duplicateB >= 0) {
+        fail(MeshProblemKind::DuplicateFace, duplicateB, -1,
+             faceName(duplicateB) + " has the same three vertices as " + faceName(duplicateA) + " (duplicate face)");
+    }
+    if (nonManifoldFace >= 0) {
+        const int first = groups.start[static_cast<std::size_t>(nonManifoldGroup)];
+        const int n = groups.start[static_cast<std::size_t>(nonManifoldGroup) + 1] - first;
+        const int* c = groups.corners.data() + first;
+        const int shown = std::min(n, 4);
+        std::ostringstream msg;
+        msg << "non-manifold edge between vertex " << cornerTail(tris, c[0]) << " and vertex " << cornerTip(tris, c[0])
+            << " is shared by " << n << " faces (at most two are allowed):";
+        for (int i = 0; i < shown; ++i) msg << (i ? ", " : " ") << faceName(c[i] / 3);
+        if (n > shown) msg << " and " << n - shown << " more";
+        fail(MeshProblemKind::NonManifoldEdge, nonManifoldFace, -1, msg.str());
+    }
     if (orientationA >= 0) reportOrientation(tris, groups, orientationA, orientationB, orientU, orientV);
 }
 
 }  // namespace
 
-void MeshBuilder::build(Mesh& mesh, std::vector<Vector3> positions, const std::vector<std::array<int, 3>>& trianglesIn,
+void MeshBuilder::build(Mesh& out, std::vector<Vector3> positions, const std::vector<std::array<int, 3>>& trianglesIn,
                         std::vector<MeshProblem>* warnings, std::vector<int>* vertexMap)
 {
     const int nInput = static_cast<int>(positions.size());
@@ -199,15 +218,16 @@ void MeshBuilder::build(Mesh& mesh, std::vector<Vector3> positions, const std::v
         for (int k = 0; k < 3; ++k) remap[static_cast<std::size_t>(t[k])] = 0;
     int nVertices = 0, firstUnused = -1, unused = 0;
     for (int v = 0; v < nInput; ++v) {
+        // Checked for every vertex, used or not: a NaN in the input is an error either way.
+        const Vector3& p = positions[static_cast<std::size_t>(v)];
+        if (!p.allFinite()) {
+            fail(MeshProblemKind::NonFiniteCoordinate, -1, v,
+                 "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+        }
         if (remap[static_cast<std::size_t>(v)] < 0) {
             if (firstUnused < 0) firstUnused = v;
             ++unused;
             continue;
-        }
-        const Vector3& p = positions[static_cast<std::size_t>(v)];
-        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
-            fail(MeshProblemKind::NonFiniteCoordinate, -1, v,
-                 "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
         }
         positions[static_cast<std::size_t>(nVertices)] = p;
         remap[static_cast<std::size_t>(v)] = nVertices++;
@@ -225,7 +245,7 @@ void MeshBuilder::build(Mesh& mesh, std::vector<Vector3> positions, const std::v
 
     const int nEdges = static_cast<int>(groups.start.size()) - 1;
     const int nHalfedges = 2 * nEdges;
-    mesh = Mesh();
+    Mesh mesh;  // moved into `out` only when everything succeeded, so a failure leaves `out` as it was
     mesh.nRealFaces_ = nFaces;
     mesh.halfedgeNext_.assign(static_cast<std::size_t>(nHalfedges), -1);
     mesh.halfedgeVertex_.assign(static_cast<std::size_t>(nHalfedges), -1);
@@ -307,7 +327,7 @@ void MeshBuilder::build(Mesh& mesh, std::vector<Vector3> positions, const std::v
         }
         mesh.vertexHalfedge_.resize(static_cast<std::size_t>(nVertices));
     }
-    mesh.position = VertexData<Vector3>(static_cast<std::size_t>(nVertices));
+    mesh.position = VertexData<Vector3>(static_cast<std::size_t>(nVertices), Vector3::Zero());
     mesh.position.raw() = std::move(positions);
     mesh.texcoord = VertexData<Vector2>(static_cast<std::size_t>(nVertices), Vector2::Zero());
     mesh.vertexIndex = VertexData<int>(static_cast<std::size_t>(nVertices), -1);
@@ -333,6 +353,7 @@ void MeshBuilder::build(Mesh& mesh, std::vector<Vector3> positions, const std::v
         }
     }
     if (vertexMap) *vertexMap = std::move(remap);
+    out = std::move(mesh);
 }
 
 }  // namespace dec

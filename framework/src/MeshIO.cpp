@@ -2,131 +2,427 @@
 
 #include <tiny_obj_loader.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <climits>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
-#include <limits>
-#include <regex>
+#include <locale>
 #include <sstream>
 
 namespace dec {
 namespace {
 
-[[noreturn]] void fileError(const std::string& path, long line, const std::string& message)
+// ---- messages ------------------------------------------------------------------------------
+
+std::string location(const std::string& path, long line)
 {
-    std::string where = path + ":";
-    if (line > 0) where += std::to_string(line) + ":";
-    throw MeshError(where + " " + message);
+    return path + ":" + (line > 0 ? std::to_string(line) + ":" : "");
 }
 
+[[noreturn]] void fileError(const std::string& path, long line, const std::string& message)
+{
+    throw MeshError(location(path, line) + " " + message);
+}
+
+// A piece of the file quoted in a message: at most 40 characters, control bytes shown as '?',
+// so that a message always stays one printable line.
+std::string quoted(const char* begin, const char* end)
+{
+    std::string s = "'";
+    for (const char* c = begin; c < end && c < begin + 40; ++c) s += (static_cast<unsigned char>(*c) < 0x20 || *c == 0x7f) ? '?' : *c;
+    if (end - begin > 40) s += "...";
+    return s + "'";
+}
+
+// ---- reading the bytes ---------------------------------------------------------------------
+
+// Reads a regular file whole. Refuses directories and special files (a FIFO would block forever).
 std::string readWholeFile(const std::string& path)
 {
+    if (path.empty()) throw MeshError("(empty file name): cannot open: no file name given");
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) fileError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
     struct stat info {};
-    if (stat(path.c_str(), &info) != 0) fileError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-    if (S_ISDIR(info.st_mode)) fileError(path, 0, "is a directory, not an OBJ file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fileError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    if (::fstat(fd, &info) != 0) fileError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) fileError(path, 0, "cannot read: it is a directory, not an OBJ file");
+    if (!S_ISREG(info.st_mode)) fileError(path, 0, "cannot read: it is not a regular file");
     std::string text;
-    if (S_ISREG(info.st_mode)) text.reserve(static_cast<std::size_t>(info.st_size));
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad()) fileError(path, 0, "read error");
+    text.reserve(static_cast<std::size_t>(info.st_size));
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n == 0) break;
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            fileError(path, 0, std::string("cannot read: ") + std::strerror(errno));
+        }
+        text.append(buffer, static_cast<std::size_t>(n));
+    }
     return text;
 }
 
-// Where each vertex and face statement sits in the file, found by the same line rules
-// tinyobjloader uses (lines end at \n, \r\n or a lone \r; leading blanks skipped).
-struct LineIndex {
-    std::vector<long> vertexLine;  // line of the i-th "v" statement
-    std::vector<long> faceLine;    // line of the i-th "f" statement
-    std::vector<int> faceDegree;   // number of vertex references on it
+// ---- the validating scan -------------------------------------------------------------------
+//
+// tinyobjloader is lenient: it reads a malformed number as 0, an index with atoi (so
+// "99999999999" wraps around and "3x" is 3), keeps a face's vertex count in one byte, and its
+// number parser is not correctly rounded. So every line is first checked here, by the same line
+// rules (a line ends at \n, \r\n or a lone \r; leading blanks are skipped), and this scan
+// supplies the line numbers and the exact values; tinyobjloader then reads the vetted text and
+// must agree with it.
+
+struct Token {
+    const char* begin;
+    const char* end;
+};
+
+struct Corner {
+    long long vertex = -1, texcoord = -1, normal = -1;  // 0-based after resolving relative indices; -1 absent
+};
+
+struct ObjScan {
+    std::vector<Vector3> positions;
+    std::vector<long> vertexLine;
+    std::vector<Vector2> texcoords;
+    long normals = 0;
+    std::vector<long> faceLine;
+    std::vector<std::size_t> faceStart{0};  // face f has corners [faceStart[f], faceStart[f+1])
+    std::vector<Corner> corners;
+    std::string vettedText;  // what tinyobjloader reads: the same lines, comments and ignored statements blanked
+    long unknownStatements = 0, firstUnknownLine = 0;
+    std::string firstUnknown;
+
+    int faceCount() const { return static_cast<int>(faceLine.size()); }
+    int degree(int f) const { return static_cast<int>(faceStart[f + 1] - faceStart[f]); }
 };
 
 bool isBlank(char c) { return c == ' ' || c == '\t'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-// A token tinyobjloader would read as a number (it silently reads garbage as 0).
-bool isFiniteNumber(const char* begin, const char* end)
+enum class NumberStatus { Ok, NotANumber, NotFinite, Overflow };
+
+// A decimal number: [+-] (digits [. digits] | . digits) [(e|E) [+-] digits]. Converted with
+// correct rounding (std::from_chars), independent of the C locale.
+NumberStatus parseNumber(const char* begin, const char* end, double& value)
 {
-    const std::string token(begin, end);
-    char* stop = nullptr;
-    errno = 0;
-    const double value = std::strtod(token.c_str(), &stop);
-    return stop == token.c_str() + token.size() && !token.empty() && std::isfinite(value);
+    const char* c = begin;
+    if (c < end && (*c == '+' || *c == '-')) ++c;
+    const char* mantissa = c;
+    long integerDigits = 0, leadingZeros = 0, digits = 0;
+    bool nonzeroSeen = false;
+    for (; c < end && isDigit(*c); ++c, ++digits) {
+        if (*c != '0') nonzeroSeen = true;
+        if (nonzeroSeen) ++integerDigits;
+    }
+    if (c < end && *c == '.') {
+        for (++c; c < end && isDigit(*c); ++c, ++digits) {
+            if (*c != '0') nonzeroSeen = true;
+            if (!nonzeroSeen) ++leadingZeros;
+        }
+    }
+    long exponent = 0;
+    if (digits > 0 && c < end && (*c == 'e' || *c == 'E')) {
+        ++c;
+        const bool negative = c < end && *c == '-';
+        if (c < end && (*c == '+' || *c == '-')) ++c;
+        const char* expDigits = c;
+        for (; c < end && isDigit(*c); ++c) exponent = std::min(exponent * 10 + (*c - '0'), 100000L);
+        if (c == expDigits) digits = 0;
+        if (negative) exponent = -exponent;
+    }
+    if (digits == 0 || c != end) {
+        std::string word(begin, end);
+        for (char& ch : word) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (!word.empty() && (word[0] == '+' || word[0] == '-')) word.erase(0, 1);
+        const bool nonFinite = word == "nan" || word == "inf" || word == "infinity" || word.compare(0, 4, "nan(") == 0 ||
+                               word.find("#inf") != std::string::npos || word.find("#ind") != std::string::npos ||
+                               word.find("#qnan") != std::string::npos || word.find("#snan") != std::string::npos;
+        return nonFinite ? NumberStatus::NotFinite : NumberStatus::NotANumber;
+    }
+    const auto result = std::from_chars(mantissa, end, value);
+    if (result.ec == std::errc::result_out_of_range) {
+        // Either too large for a double or so small that it rounds to zero.
+        const long magnitude = exponent + (integerDigits > 0 ? integerDigits : -leadingZeros);
+        if (magnitude > 0) return NumberStatus::Overflow;
+        value = 0.0;
+    } else if (result.ec != std::errc() || result.ptr != end) {
+        return NumberStatus::NotANumber;
+    }
+    if (*begin == '-') value = -value;
+    return NumberStatus::Ok;
 }
 
-LineIndex indexLines(const std::string& path, const std::string& text)
+// Reads the numbers of a v or vt statement (`required` to `maximum` of them, all finite) and
+// stores the first three in `out`.
+void parseCoordinates(const std::string& path, long line, const char* what, const std::vector<Token>& tokens,
+                      std::size_t required, std::size_t maximum, const char* layout, double* out)
 {
-    LineIndex index;
-    long line = 0;
+    const std::size_t n = tokens.size() - 1;
+    if (n < required || n > maximum) {
+        fileError(path, line, std::string("a ") + what + " statement takes " + layout + ", this one has " +
+                                  std::to_string(n) + (n == 1 ? " number" : " numbers"));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const Token& t = tokens[i + 1];
+        double value = 0.0;
+        switch (parseNumber(t.begin, t.end, value)) {
+        case NumberStatus::Ok: break;
+        case NumberStatus::NotANumber:
+            fileError(path, line, std::string(what) + " coordinate " + quoted(t.begin, t.end) + " is not a number");
+        case NumberStatus::NotFinite:
+            fileError(path, line, std::string(what) + " coordinate " + quoted(t.begin, t.end) + " is not a finite number (NaN or infinity)");
+        case NumberStatus::Overflow:
+            fileError(path, line, std::string(what) + " coordinate " + quoted(t.begin, t.end) +
+                                      " is not a finite number (too large for a double: it overflows to infinity)");
+        }
+        if (i < 3) out[i] = value;
+    }
+}
+
+// An OBJ index: a nonzero integer, negative ones counting back from the last element defined
+// so far (`plural` names those elements in messages). Returns it 0-based.
+long long parseIndex(const std::string& path, long line, int face, const char* what, const char* plural, const char* begin,
+                     const char* end, long long definedSoFar, const Token& corner)
+{
+    const char* c = begin;
+    const bool negative = c < end && *c == '-';
+    if (c < end && (*c == '+' || *c == '-')) ++c;
+    bool digitsOnly = c < end;
+    for (const char* d = c; d < end; ++d) digitsOnly = digitsOnly && isDigit(*d);
+    if (!digitsOnly) {
+        fileError(path, line, "face " + std::to_string(face) + ": malformed corner " + quoted(corner.begin, corner.end) +
+                                  " (expected v, v/vt, v//vn or v/vt/vn with integer indices)");
+    }
+    long long value = 0;
+    if (std::from_chars(c, end, value).ec == std::errc::result_out_of_range || value > INT_MAX) {
+        fileError(path, line, "face " + std::to_string(face) + ": " + what + " index " + quoted(begin, end) +
+                                  " is out of range (larger than any mesh this program can hold)");
+    }
+    if (value == 0) {
+        fileError(path, line, "face " + std::to_string(face) + ": " + what + " index 0 in " + quoted(corner.begin, corner.end) +
+                                  " is invalid (OBJ indices start at 1)");
+    }
+    if (!negative) return value - 1;
+    if (value > definedSoFar) {
+        fileError(path, line, "face " + std::to_string(face) + ": relative " + what + " index -" + std::to_string(value) +
+                                  " is out of range: only " + std::to_string(definedSoFar) + " " + plural +
+                                  " are defined above this line");
+    }
+    return definedSoFar - value;
+}
+
+Corner parseCorner(const std::string& path, long line, int face, const Token& t, const ObjScan& scan)
+{
+    const char* slash1 = std::find(t.begin, t.end, '/');
+    const char* slash2 = slash1 == t.end ? t.end : std::find(slash1 + 1, t.end, '/');
+    const bool tooManySlashes = slash2 != t.end && std::find(slash2 + 1, t.end, '/') != t.end;
+    const bool emptyPart = slash1 == t.begin || (slash1 != t.end && slash2 == t.end && slash1 + 1 == t.end) ||
+                           (slash2 != t.end && slash2 + 1 == t.end);
+    if (tooManySlashes || emptyPart) {
+        fileError(path, line, "face " + std::to_string(face) + ": malformed corner " + quoted(t.begin, t.end) +
+                                  " (expected v, v/vt, v//vn or v/vt/vn with integer indices)");
+    }
+    Corner c;
+    c.vertex = parseIndex(path, line, face, "vertex", "vertices", t.begin, slash1, static_cast<long long>(scan.positions.size()), t);
+    if (slash1 != t.end && slash1 + 1 != slash2) {
+        c.texcoord = parseIndex(path, line, face, "texture coordinate", "texture coordinates", slash1 + 1, slash2,
+                                static_cast<long long>(scan.texcoords.size()), t);
+    }
+    if (slash2 != t.end) c.normal = parseIndex(path, line, face, "normal", "normals", slash2 + 1, t.end, scan.normals, t);
+    return c;
+}
+
+bool ignoredKeyword(const std::string& k)
+{
+    static const char* const known[] = {"s", "usemtl", "mtllib", "l", "p", "vp", "cstype", "deg", "bmat", "step",
+                                        "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
+                                        "mg", "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "ctech", "stech",
+                                        "bevel", "c_interp", "d_interp", "call", "csh", "vw", "t"};
+    for (const char* name : known)
+        if (k == name) return true;
+    return false;
+}
+
+ObjScan scanObj(const std::string& path, const std::string& text)
+{
+    ObjScan scan;
+    scan.vettedText.reserve(text.size());
+    std::vector<Token> tokens;
     const char* p = text.data();
     const char* const end = p + text.size();
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) p += 3;  // a UTF-8 byte order mark
+    long line = 0;
     while (p < end) {
         ++line;
         const char* lineEnd = p;
         while (lineEnd < end && *lineEnd != '\n' && *lineEnd != '\r') ++lineEnd;
-        const char* q = p;
-        while (q < lineEnd && isBlank(*q)) ++q;
-        if (lineEnd - q >= 2 && isBlank(q[1]) && (q[0] == 'v' || q[0] == 'f')) {
-            const bool vertex = q[0] == 'v';
-            int tokens = 0;
-            for (const char* t = q + 2; t < lineEnd;) {
-                while (t < lineEnd && isBlank(*t)) ++t;
-                if (t >= lineEnd) break;
-                const char* tokenEnd = t;
-                while (tokenEnd < lineEnd && !isBlank(*tokenEnd)) ++tokenEnd;
-                if (vertex && tokens < 3) {
-                    bool plain = true;
-                    for (const char* c = t; c < tokenEnd; ++c)
-                        plain = plain && (std::isdigit(static_cast<unsigned char>(*c)) || *c == '.' || *c == '-' || *c == '+');
-                    if (!plain && !isFiniteNumber(t, tokenEnd))
-                        fileError(path, line, "vertex coordinate '" + std::string(t, tokenEnd) + "' is not a finite number");
+        // A comment starts at a '#' that begins a word ("1.#INF" is a malformed number, not a comment).
+        const char* contentEnd = p;
+        while (contentEnd < lineEnd && !(*contentEnd == '#' && (contentEnd == p || isBlank(contentEnd[-1])))) ++contentEnd;
+
+        tokens.clear();
+        for (const char* t = p; t < contentEnd;) {
+            while (t < contentEnd && isBlank(*t)) ++t;
+            if (t >= contentEnd) break;
+            const char* tokenEnd = t;
+            while (tokenEnd < contentEnd && !isBlank(*tokenEnd)) ++tokenEnd;
+            tokens.push_back({t, tokenEnd});
+            t = tokenEnd;
+        }
+        bool pass = false;  // hand the line to tinyobjloader
+        if (!tokens.empty()) {
+            const std::string keyword(tokens[0].begin, tokens[0].end);
+            if (keyword == "v") {
+                double xyz[3] = {0, 0, 0};
+                parseCoordinates(path, line, "vertex", tokens, 3, 6, "3 coordinates x y z (optionally followed by w or r g b)", xyz);
+                scan.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
+                scan.vertexLine.push_back(line);
+                pass = true;
+            } else if (keyword == "vt") {
+                double uvw[3] = {0, 0, 0};
+                parseCoordinates(path, line, "texture", tokens, 1, 3, "1 to 3 numbers u [v [w]]", uvw);
+                scan.texcoords.emplace_back(uvw[0], uvw[1]);
+                pass = true;
+            } else if (keyword == "vn") {
+                ++scan.normals;  // normals are not used; only references to them are checked
+                pass = true;
+            } else if (keyword == "f") {
+                const int face = scan.faceCount() + 1;
+                if (tokens.size() < 4) {
+                    fileError(path, line, "face " + std::to_string(face) + " has " + std::to_string(tokens.size() - 1) +
+                                              " vertices; a face needs at least three");
                 }
-                ++tokens;
-                t = tokenEnd;
-            }
-            if (vertex) {
-                if (tokens < 3) fileError(path, line, "a vertex needs three coordinates, this one has " + std::to_string(tokens));
-                index.vertexLine.push_back(line);
-            } else {
-                if (tokens < 3) fileError(path, line, "a face needs at least three vertices, this one has " + std::to_string(tokens));
-                index.faceLine.push_back(line);
-                index.faceDegree.push_back(tokens);
+                for (std::size_t i = 1; i < tokens.size(); ++i) scan.corners.push_back(parseCorner(path, line, face, tokens[i], scan));
+                scan.faceLine.push_back(line);
+                scan.faceStart.push_back(scan.corners.size());
+                pass = true;
+            } else if (keyword == "o" || keyword == "g") {
+                pass = true;  // kept: tinyobjloader splits its output at groups, which the cross-check covers
+            } else if (!ignoredKeyword(keyword)) {
+                if (scan.unknownStatements++ == 0) {
+                    scan.firstUnknownLine = line;
+                    scan.firstUnknown = quoted(tokens[0].begin, tokens[0].end);
+                }
             }
         }
+        if (pass) scan.vettedText.append(p, contentEnd);
+        scan.vettedText += '\n';
+
         p = lineEnd;
         if (p < end && *p == '\r') ++p;
         if (p < end && *p == '\n' && (p == lineEnd || p[-1] == '\r')) ++p;
     }
-    return index;
+    return scan;
 }
 
-long lineOf(const std::vector<long>& lines, int i)
+// Index checks that need the whole file: references past the last element (forward references
+// are allowed), repeated vertices and, unless triangulating, faces that are not triangles.
+void checkFaces(const std::string& path, const ObjScan& scan, bool triangulate)
 {
-    return i >= 0 && static_cast<std::size_t>(i) < lines.size() ? lines[static_cast<std::size_t>(i)] : 0;
-}
-
-// Replaces "vertex N" / "face N" (0-based, as MeshBuilder says them) by the OBJ's own
-// numbering, so that every number in a message can be found in the file.
-std::string withFileNumbering(const std::string& message, const std::vector<long>& triangleFace)
-{
-    static const std::regex element(R"(\b(vertex|face)( )(\d+))");
-    std::string out;
-    std::sregex_iterator it(message.begin(), message.end(), element), last;
-    std::size_t copied = 0;
-    for (; it != last; ++it) {
-        const std::smatch& m = *it;
-        out.append(message, copied, static_cast<std::size_t>(m.position(3)) - copied);
-        long n = std::stol(m.str(3));
-        if (m.str(1) == "face" && n >= 0 && static_cast<std::size_t>(n) < triangleFace.size()) n = triangleFace[static_cast<std::size_t>(n)];
-        out += std::to_string(n + 1);
-        copied = static_cast<std::size_t>(m.position(3) + m.length(3));
+    const long long nV = static_cast<long long>(scan.positions.size());
+    const long long nT = static_cast<long long>(scan.texcoords.size());
+    for (int f = 0; f < scan.faceCount(); ++f) {
+        const long line = scan.faceLine[static_cast<std::size_t>(f)];
+        const std::string face = "face " + std::to_string(f + 1);
+        for (std::size_t i = scan.faceStart[f]; i < scan.faceStart[f + 1]; ++i) {
+            const Corner& c = scan.corners[i];
+            auto number = [](long long index) { return std::to_string(index + 1); };
+            if (c.vertex >= nV) {
+                fileError(path, line, face + ": vertex index " + number(c.vertex) + " is out of range: the file defines only " +
+                                          std::to_string(nV) + " vertices");
+            }
+            if (c.texcoord >= nT) {
+                fileError(path, line, face + ": texture coordinate index " + number(c.texcoord) +
+                                          " is out of range: the file defines only " + std::to_string(nT) + " texture coordinates");
+            }
+            if (c.normal >= scan.normals) {
+                fileError(path, line, face + ": normal index " + number(c.normal) + " is out of range: the file defines only " +
+                                          std::to_string(scan.normals) + " normals");
+            }
+        }
+        for (std::size_t i = scan.faceStart[f]; i < scan.faceStart[f + 1]; ++i)
+            for (std::size_t j = i + 1; j < scan.faceStart[f + 1]; ++j)
+                if (scan.corners[i].vertex == scan.corners[j].vertex)
+                    fileError(path, line, face + " uses vertex " + std::to_string(scan.corners[i].vertex + 1) + " twice");
+        if (scan.degree(f) != 3 && !triangulate) {
+            fileError(path, line, face + " has " + std::to_string(scan.degree(f)) +
+                                      " vertices; only triangles are accepted (use --triangulate to split polygons)");
+        }
     }
-    out.append(message, copied, std::string::npos);
+}
+
+// tinyobjloader's reading of the vetted text must match the scan, face by face and corner by corner.
+void crossCheck(const std::string& path, const ObjScan& scan, const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes)
+{
+    auto disagree = [&](long line, const std::string& what) {
+        fileError(path, line, "internal error: tinyobjloader and the validating scan disagree about " + what);
+    };
+    if (attrib.vertices.size() != 3 * scan.positions.size()) disagree(0, "the number of vertices");
+    if (attrib.texcoords.size() != 2 * scan.texcoords.size()) disagree(0, "the number of texture coordinates");
+    int f = 0;
+    for (const tinyobj::shape_t& shape : shapes) {
+        std::size_t offset = 0;
+        for (const unsigned char degree : shape.mesh.num_face_vertices) {
+            if (f >= scan.faceCount()) disagree(0, "the number of faces");
+            const long line = scan.faceLine[static_cast<std::size_t>(f)];
+            // tinyobjloader keeps the vertex count of a face in one byte.
+            const int n = scan.degree(f);
+            if (degree != static_cast<unsigned char>(n) || offset + static_cast<std::size_t>(n) > shape.mesh.indices.size())
+                disagree(line, "the vertex count of face " + std::to_string(f + 1));
+            for (int k = 0; k < n; ++k) {
+                const tinyobj::index_t& idx = shape.mesh.indices[offset + static_cast<std::size_t>(k)];
+                const Corner& c = scan.corners[scan.faceStart[f] + static_cast<std::size_t>(k)];
+                if (idx.vertex_index != c.vertex || idx.texcoord_index != c.texcoord)
+                    disagree(line, "a corner of face " + std::to_string(f + 1));
+            }
+            offset += static_cast<std::size_t>(n);
+            ++f;
+        }
+    }
+    if (f != scan.faceCount()) disagree(0, "the number of faces");
+}
+
+// Rewrites "vertex N" and "face N" in a MeshBuilder message (0-based input indices, triangles)
+// into the file's numbering (1-based, OBJ faces), so every number can be found in the file.
+std::string withFileNumbering(const std::string& message, const std::vector<int>& triangleFace)
+{
+    std::string out;
+    std::size_t i = 0;
+    while (i < message.size()) {
+        std::size_t numberAt = std::string::npos;
+        bool isFace = false;
+        for (const char* word : {"vertex ", "face "}) {
+            const std::size_t n = std::strlen(word);
+            const bool boundary = i == 0 || !std::isalnum(static_cast<unsigned char>(message[i - 1]));
+            if (boundary && message.compare(i, n, word) == 0 && i + n < message.size() && isDigit(message[i + n])) {
+                numberAt = i + n;
+                isFace = word[0] == 'f';
+            }
+        }
+        if (numberAt == std::string::npos) {
+            out += message[i++];
+            continue;
+        }
+        std::size_t j = numberAt;
+        while (j < message.size() && isDigit(message[j])) ++j;
+        long n = std::stol(message.substr(numberAt, j - numberAt));
+        if (isFace && n >= 0 && static_cast<std::size_t>(n) < triangleFace.size()) n = triangleFace[static_cast<std::size_t>(n)];
+        out.append(message, i, numberAt - i);
+        out += std::to_string(n + 1);
+        i = j;
+    }
     return out;
 }
 
@@ -136,108 +432,94 @@ ReadResult readOBJ(const std::string& path, const ReadOptions& options)
 {
     const std::string text = readWholeFile(path);
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) fileError(path, 0, "the file is empty");
-    if (text.find('\0') != std::string::npos) fileError(path, 0, "not a text file (it contains NUL bytes)");
-    const LineIndex lines = indexLines(path, text);
-    if (lines.faceLine.empty()) fileError(path, 0, "no faces ('f' lines) in the file");
+    const std::size_t nul = text.find('\0');
+    if (nul != std::string::npos) {
+        long line = 1;
+        for (std::size_t i = 0; i < nul; ++i)
+            if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) ++line;
+        fileError(path, line, "the file contains a NUL byte: it is not a text OBJ file");
+    }
+    const ObjScan scan = scanObj(path, text);
+    if (scan.faceCount() == 0) {
+        fileError(path, 0, scan.positions.empty() ? "no vertices and no faces: this is not an OBJ mesh"
+                                                  : "no faces ('f' lines): a mesh needs at least one triangle");
+    }
+    checkFaces(path, scan, options.triangulate);
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    std::istringstream stream(text);
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, nullptr, false, false);
-    if (!ok || !err.empty()) {
-        static const std::regex lineNumber(R"(line:? (\d+))");
-        std::smatch m;
-        const long line = std::regex_search(err, m, lineNumber) ? std::stol(m.str(1)) : 0;
-        fileError(path, line, line > 0 ? "malformed face: a vertex index is zero or not a number"
-                                       : "cannot be parsed as OBJ: " + err.substr(0, err.find('\n')));
-    }
+    std::istringstream stream(scan.vettedText);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, nullptr, false, false) || !err.empty())
+        fileError(path, 0, "tinyobjloader cannot read the file: " + err.substr(0, err.find('\n')));
+    crossCheck(path, scan, attrib, shapes);
 
-    const int nVertices = static_cast<int>(attrib.vertices.size() / 3);
-    std::vector<Vector3> positions(static_cast<std::size_t>(nVertices));
-    for (int v = 0; v < nVertices; ++v) {
-        const std::size_t i = static_cast<std::size_t>(3 * v);
-        positions[static_cast<std::size_t>(v)] = Vector3(attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]);
-        if (!positions[static_cast<std::size_t>(v)].allFinite())
-            fileError(path, lineOf(lines.vertexLine, v), "vertex " + std::to_string(v + 1) + " has a coordinate out of range (overflows to infinity)");
-    }
-
+    // Triangles (fans of polygons when triangulating) and the face each came from.
     std::vector<std::array<int, 3>> triangles;
-    std::vector<long> triangleFace;  // the OBJ face (0-based) each triangle came from
-    std::vector<std::array<int, 3>> triangleTexcoords;
-    bool allTexcoords = !attrib.texcoords.empty();
-    int face = 0;
-    for (const tinyobj::shape_t& shape : shapes) {
-        std::size_t offset = 0;
-        for (const unsigned char degreeByte : shape.mesh.num_face_vertices) {
-            const int degree = static_cast<int>(degreeByte);
-            const long line = lineOf(lines.faceLine, face);
-            if (degree != 3 && !options.triangulate) {
-                fileError(path, line, "face " + std::to_string(face + 1) + " has " + std::to_string(degree) +
-                                          " vertices; only triangles are accepted (use --triangulate to split polygons)");
+    std::vector<std::array<long long, 3>> triangleTexcoords;
+    std::vector<int> triangleFace;
+    bool allTexcoords = true;
+    int firstFaceWithoutTexcoords = -1;
+    triangles.reserve(scan.corners.size());
+    for (int f = 0; f < scan.faceCount(); ++f) {
+        const Corner* c = scan.corners.data() + scan.faceStart[f];
+        for (int k = 0; k < scan.degree(f); ++k) {
+            if (c[k].texcoord < 0 && allTexcoords) {
+                allTexcoords = false;
+                firstFaceWithoutTexcoords = f;
             }
-            std::vector<int> corner(static_cast<std::size_t>(degree)), cornerTexcoord(static_cast<std::size_t>(degree));
-            for (int k = 0; k < degree; ++k) {
-                const tinyobj::index_t& idx = shape.mesh.indices[offset + static_cast<std::size_t>(k)];
-                if (idx.vertex_index < 0 || idx.vertex_index >= nVertices) {
-                    fileError(path, line, "face " + std::to_string(face + 1) + " refers to vertex " +
-                                              std::to_string(idx.vertex_index + 1) + ", but the file defines only " +
-                                              std::to_string(nVertices) + " vertices");
-                }
-                corner[static_cast<std::size_t>(k)] = idx.vertex_index;
-                cornerTexcoord[static_cast<std::size_t>(k)] = idx.texcoord_index;
-                if (idx.texcoord_index < 0 || static_cast<std::size_t>(2 * idx.texcoord_index + 1) >= attrib.texcoords.size())
-                    allTexcoords = false;
-            }
-            for (int k = 0; k < degree; ++k)
-                for (int j = k + 1; j < degree; ++j)
-                    if (corner[static_cast<std::size_t>(k)] == corner[static_cast<std::size_t>(j)])
-                        fileError(path, line, "face " + std::to_string(face + 1) + " uses vertex " +
-                                                  std::to_string(corner[static_cast<std::size_t>(k)] + 1) + " twice");
-            for (int k = 1; k + 1 < degree; ++k) {  // a fan; just the triangle itself when degree is 3
-                triangles.push_back({corner[0], corner[static_cast<std::size_t>(k)], corner[static_cast<std::size_t>(k) + 1]});
-                triangleTexcoords.push_back({cornerTexcoord[0], cornerTexcoord[static_cast<std::size_t>(k)],
-                                             cornerTexcoord[static_cast<std::size_t>(k) + 1]});
-                triangleFace.push_back(face);
-            }
-            offset += static_cast<std::size_t>(degree);
-            ++face;
+        }
+        for (int k = 1; k + 1 < scan.degree(f); ++k) {
+            triangles.push_back({static_cast<int>(c[0].vertex), static_cast<int>(c[k].vertex), static_cast<int>(c[k + 1].vertex)});
+            triangleTexcoords.push_back({c[0].texcoord, c[k].texcoord, c[k + 1].texcoord});
+            triangleFace.push_back(f);
         }
     }
 
     ReadResult result;
     std::vector<MeshProblem> problems;
     std::vector<int> vertexMap;
+    auto lineOf = [&](const MeshProblem& p) -> long {
+        if (p.face >= 0) return scan.faceLine[static_cast<std::size_t>(triangleFace[static_cast<std::size_t>(p.face)])];
+        if (p.vertex >= 0) return scan.vertexLine[static_cast<std::size_t>(p.vertex)];
+        return 0;
+    };
     try {
-        MeshBuilder::build(result.mesh, std::move(positions), triangles, &problems, &vertexMap);
+        MeshBuilder::build(result.mesh, scan.positions, triangles, &problems, &vertexMap);
     } catch (const MeshError& e) {
         if (!e.hasProblem()) throw;
-        const MeshProblem& p = e.problem();
-        const long line = p.face >= 0 ? lineOf(lines.faceLine, static_cast<int>(triangleFace[static_cast<std::size_t>(p.face)]))
-                                      : lineOf(lines.vertexLine, p.vertex);
-        fileError(path, line, withFileNumbering(p.message, triangleFace));
+        MeshProblem problem = e.problem();
+        const std::string message = location(path, lineOf(problem)) + " " + withFileNumbering(problem.message, triangleFace);
+        if (problem.face >= 0) problem.face = triangleFace[static_cast<std::size_t>(problem.face)];
+        problem.message = message;
+        throw MeshError(problem, message);
     }
-    for (const MeshProblem& p : problems) {
-        const long line = p.face >= 0 ? lineOf(lines.faceLine, static_cast<int>(triangleFace[static_cast<std::size_t>(p.face)]))
-                                      : lineOf(lines.vertexLine, p.vertex);
-        result.warnings.push_back(path + ":" + (line > 0 ? std::to_string(line) + ":" : "") + " warning: " +
-                                  withFileNumbering(p.message, triangleFace));
+    for (const MeshProblem& p : problems)
+        result.warnings.push_back(location(path, lineOf(p)) + " warning: " + withFileNumbering(p.message, triangleFace));
+    if (scan.unknownStatements > 0) {
+        result.warnings.push_back(location(path, scan.firstUnknownLine) + " warning: unknown statement " + scan.firstUnknown +
+                                  " ignored" + (scan.unknownStatements > 1 ? " (and " + std::to_string(scan.unknownStatements - 1) +
+                                                                                 " more unknown lines)" : ""));
     }
 
-    if (allTexcoords) {
+    if (!scan.texcoords.empty() && !allTexcoords) {
+        result.warnings.push_back(location(path, scan.faceLine[static_cast<std::size_t>(firstFaceWithoutTexcoords)]) +
+                                  " warning: texture coordinates ignored: face " + std::to_string(firstFaceWithoutTexcoords + 1) +
+                                  " has a corner without one");
+    }
+    if (!scan.texcoords.empty() && allTexcoords) {
         Mesh& mesh = result.mesh;
-        std::vector<int> chosen(static_cast<std::size_t>(mesh.nVertices()), -1);
+        std::vector<long long> chosen(static_cast<std::size_t>(mesh.nVertices()), -1);
         int seams = 0;
         for (std::size_t t = 0; t < triangles.size(); ++t) {
             for (int k = 0; k < 3; ++k) {
                 const int v = vertexMap[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(k)])];
-                const int vt = triangleTexcoords[t][static_cast<std::size_t>(k)];
-                int& c = chosen[static_cast<std::size_t>(v)];
+                const long long vt = triangleTexcoords[t][static_cast<std::size_t>(k)];
+                long long& c = chosen[static_cast<std::size_t>(v)];
                 if (c < 0) {
                     c = vt;
-                    mesh.texcoord[static_cast<std::size_t>(v)] =
-                        Vector2(attrib.texcoords[static_cast<std::size_t>(2 * vt)], attrib.texcoords[static_cast<std::size_t>(2 * vt + 1)]);
+                    mesh.texcoord[static_cast<std::size_t>(v)] = scan.texcoords[static_cast<std::size_t>(vt)];
                 } else if (c != vt) {
                     ++seams;
                 }
@@ -245,7 +527,7 @@ ReadResult readOBJ(const std::string& path, const ReadOptions& options)
         }
         mesh.hasTexcoords = true;
         if (seams > 0)
-            result.warnings.push_back(path + ": warning: " + std::to_string(seams) +
+            result.warnings.push_back(location(path, 0) + " warning: " + std::to_string(seams) +
                                       " corner(s) give a vertex a second texture coordinate (a seam); each vertex keeps its first");
     }
     return result;
@@ -256,7 +538,8 @@ Mesh loadMesh(const std::string& path, const ReadOptions& options) { return read
 std::string toOBJ(const Mesh& mesh)
 {
     std::ostringstream out;
-    out << std::setprecision(17);
+    out.imbue(std::locale::classic());
+    out << std::setprecision(17);  // enough digits for every double to read back exactly
     for (const Vector3& p : mesh.position) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
     if (mesh.hasTexcoords)
         for (const Vector2& t : mesh.texcoord) out << "vt " << t.x() << ' ' << t.y() << '\n';

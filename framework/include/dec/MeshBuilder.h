@@ -51,7 +51,8 @@ class MeshBuilder {
 public:
     // Builds `mesh` from positions and triangles (indices into positions). Unreferenced vertices
     // are dropped; `vertexMap`, when given, receives for each input vertex its new index or −1.
-    // Throws MeshError on the first error; fills `warnings` with the rest.
+    // Throws MeshError on the first error, leaving `mesh` unchanged; fills `warnings` with the rest.
+    // Of several errors of one kind, the one reported is completed by the earliest face.
     static void build(Mesh& mesh, std::vector<Vector3> positions,
                       const std::vector<std::array<int, 3>>& triangles,
                       std::vector<MeshProblem>* warnings = nullptr, std::vector<int>* vertexMap = nullptr);
