@@ -19,6 +19,9 @@ function(dec_add_test_suite name folder)
 endfunction()
 
 dec_add_test_suite(test_framework framework)
+if(TARGET test_framework AND TARGET dec)
+  add_dependencies(test_framework dec)  # test_cli_info runs bin/dec
+endif()
 if(DEC_HAVE_SOLUTIONS)
   dec_add_test_suite(test_reference reference)
   if(TARGET test_reference)

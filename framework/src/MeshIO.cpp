@@ -43,6 +43,12 @@ std::string quoted(const char* begin, const char* end)
     return s + "'";
 }
 
+// "1 normal", "2 normals".
+std::string counted(long long n, const char* singular, const char* plural)
+{
+    return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
+
 // ---- reading the bytes ---------------------------------------------------------------------
 
 // Reads a regular file whole. Refuses directories and special files (a FIFO would block forever).
@@ -211,14 +217,13 @@ long long parseIndex(const std::string& path, long line, int face, const char* w
                                   " is out of range (larger than any mesh this program can hold)");
     }
     if (value == 0) {
-        fileError(path, line, "face " + std::to_string(face) + ": " + what + " index 0 in " + quoted(corner.begin, corner.end) +
-                                  " is invalid (OBJ indices start at 1)");
+        fileError(path, line, "face " + std::to_string(face) + ": " + what + " index 0 is invalid (OBJ indices start at 1)");
     }
     if (!negative) return value - 1;
     if (value > definedSoFar) {
         fileError(path, line, "face " + std::to_string(face) + ": relative " + what + " index -" + std::to_string(value) +
-                                  " is out of range: only " + std::to_string(definedSoFar) + " " + plural +
-                                  " are defined above this line");
+                                  " is out of range: only " + std::to_string(definedSoFar) + " " +
+                                  (definedSoFar == 1 ? what : plural) + (definedSoFar == 1 ? " is" : " are") + " defined above this line");
     }
     return definedSoFar - value;
 }
@@ -333,6 +338,7 @@ void checkFaces(const std::string& path, const ObjScan& scan, bool triangulate)
 {
     const long long nV = static_cast<long long>(scan.positions.size());
     const long long nT = static_cast<long long>(scan.texcoords.size());
+    std::vector<long long> sorted;
     for (int f = 0; f < scan.faceCount(); ++f) {
         const long line = scan.faceLine[static_cast<std::size_t>(f)];
         const std::string face = "face " + std::to_string(f + 1);
@@ -341,21 +347,23 @@ void checkFaces(const std::string& path, const ObjScan& scan, bool triangulate)
             auto number = [](long long index) { return std::to_string(index + 1); };
             if (c.vertex >= nV) {
                 fileError(path, line, face + ": vertex index " + number(c.vertex) + " is out of range: the file defines only " +
-                                          std::to_string(nV) + " vertices");
+                                          counted(nV, "vertex", "vertices"));
             }
             if (c.texcoord >= nT) {
                 fileError(path, line, face + ": texture coordinate index " + number(c.texcoord) +
-                                          " is out of range: the file defines only " + std::to_string(nT) + " texture coordinates");
+                                          " is out of range: the file defines only " + counted(nT, "texture coordinate", "texture coordinates"));
             }
             if (c.normal >= scan.normals) {
                 fileError(path, line, face + ": normal index " + number(c.normal) + " is out of range: the file defines only " +
-                                          std::to_string(scan.normals) + " normals");
+                                          counted(scan.normals, "normal", "normals"));
             }
         }
-        for (std::size_t i = scan.faceStart[f]; i < scan.faceStart[f + 1]; ++i)
-            for (std::size_t j = i + 1; j < scan.faceStart[f + 1]; ++j)
-                if (scan.corners[i].vertex == scan.corners[j].vertex)
-                    fileError(path, line, face + " uses vertex " + std::to_string(scan.corners[i].vertex + 1) + " twice");
+        // Sorted, so that a polygon with a huge number of corners costs O(n log n).
+        sorted.clear();
+        for (std::size_t i = scan.faceStart[f]; i < scan.faceStart[f + 1]; ++i) sorted.push_back(scan.corners[i].vertex);
+        std::sort(sorted.begin(), sorted.end());
+        const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+        if (twice != sorted.end()) fileError(path, line, face + " uses vertex " + std::to_string(*twice + 1) + " twice");
         if (scan.degree(f) != 3 && !triangulate) {
             fileError(path, line, face + " has " + std::to_string(scan.degree(f)) +
                                       " vertices; only triangles are accepted (use --triangulate to split polygons)");
