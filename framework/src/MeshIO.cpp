@@ -65,18 +65,19 @@ std::string readWholeFile(const std::string& path)
     if (::fstat(fd, &info) != 0) fileError(path, 0, std::string("cannot open: ") + std::strerror(errno));
     if (S_ISDIR(info.st_mode)) fileError(path, 0, "cannot read: it is a directory, not an OBJ file");
     if (!S_ISREG(info.st_mode)) fileError(path, 0, "cannot read: it is not a regular file");
-    std::string text;
-    text.reserve(static_cast<std::size_t>(info.st_size));
-    char buffer[1 << 16];
+    std::string text(static_cast<std::size_t>(info.st_size) + 1, '\0');  // a spare byte notices growth
+    std::size_t size = 0;
     for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (size == text.size()) text.resize(2 * text.size());
+        const ssize_t n = ::read(fd, &text[size], text.size() - size);
         if (n == 0) break;
         if (n < 0) {
             if (errno == EINTR) continue;
             fileError(path, 0, std::string("cannot read: ") + std::strerror(errno));
         }
-        text.append(buffer, static_cast<std::size_t>(n));
+        size += static_cast<std::size_t>(n);
     }
+    text.resize(size);
     return text;
 }
 
@@ -95,7 +96,7 @@ struct Token {
 };
 
 struct Corner {
-    long long vertex = -1, texcoord = -1, normal = -1;  // 0-based after resolving relative indices; -1 absent
+    int vertex = -1, texcoord = -1, normal = -1;  // 0-based after resolving relative indices; -1 absent
 };
 
 struct ObjScan {
@@ -199,7 +200,7 @@ void parseCoordinates(const std::string& path, long line, const char* what, cons
 
 // An OBJ index: a nonzero integer, negative ones counting back from the last element defined
 // so far (`plural` names those elements in messages). Returns it 0-based.
-long long parseIndex(const std::string& path, long line, int face, const char* what, const char* plural, const char* begin,
+int parseIndex(const std::string& path, long line, int face, const char* what, const char* plural, const char* begin,
                      const char* end, long long definedSoFar, const Token& corner)
 {
     const char* c = begin;
@@ -219,13 +220,13 @@ long long parseIndex(const std::string& path, long line, int face, const char* w
     if (value == 0) {
         fileError(path, line, "face " + std::to_string(face) + ": " + what + " index 0 is invalid (OBJ indices start at 1)");
     }
-    if (!negative) return value - 1;
+    if (!negative) return static_cast<int>(value - 1);
     if (value > definedSoFar) {
         fileError(path, line, "face " + std::to_string(face) + ": relative " + what + " index -" + std::to_string(value) +
                                   " is out of range: only " + std::to_string(definedSoFar) + " " +
                                   (definedSoFar == 1 ? what : plural) + (definedSoFar == 1 ? " is" : " are") + " defined above this line");
     }
-    return definedSoFar - value;
+    return static_cast<int>(definedSoFar - value);
 }
 
 Corner parseCorner(const std::string& path, long line, int face, const Token& t, const ObjScan& scan)
@@ -338,7 +339,7 @@ void checkFaces(const std::string& path, const ObjScan& scan, bool triangulate)
 {
     const long long nV = static_cast<long long>(scan.positions.size());
     const long long nT = static_cast<long long>(scan.texcoords.size());
-    std::vector<long long> sorted;
+    std::vector<int> sorted;
     for (int f = 0; f < scan.faceCount(); ++f) {
         const long line = scan.faceLine[static_cast<std::size_t>(f)];
         const std::string face = "face " + std::to_string(f + 1);
@@ -370,6 +371,15 @@ void checkFaces(const std::string& path, const ObjScan& scan, bool triangulate)
         }
     }
 }
+
+// An input stream buffer over a string, so that tinyobjloader reads it without a copy.
+struct ReadOnlyBuffer : std::streambuf {
+    explicit ReadOnlyBuffer(const std::string& text)
+    {
+        char* begin = const_cast<char*>(text.data());  // only ever read through the get area
+        setg(begin, begin, begin + text.size());
+    }
+};
 
 // tinyobjloader's reading of the vetted text must match the scan, face by face and corner by corner.
 void crossCheck(const std::string& path, const ObjScan& scan, const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes)
@@ -458,14 +468,15 @@ ReadResult readOBJ(const std::string& path, const ReadOptions& options)
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    std::istringstream stream(scan.vettedText);
+    ReadOnlyBuffer buffer(scan.vettedText);
+    std::istream stream(&buffer);
     if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, nullptr, false, false) || !err.empty())
         fileError(path, 0, "tinyobjloader cannot read the file: " + err.substr(0, err.find('\n')));
     crossCheck(path, scan, attrib, shapes);
 
     // Triangles (fans of polygons when triangulating) and the face each came from.
     std::vector<std::array<int, 3>> triangles;
-    std::vector<std::array<long long, 3>> triangleTexcoords;
+    std::vector<std::array<int, 3>> triangleTexcoords;
     std::vector<int> triangleFace;
     bool allTexcoords = true;
     int firstFaceWithoutTexcoords = -1;
@@ -479,7 +490,7 @@ ReadResult readOBJ(const std::string& path, const ReadOptions& options)
             }
         }
         for (int k = 1; k + 1 < scan.degree(f); ++k) {
-            triangles.push_back({static_cast<int>(c[0].vertex), static_cast<int>(c[k].vertex), static_cast<int>(c[k + 1].vertex)});
+            triangles.push_back({c[0].vertex, c[k].vertex, c[k + 1].vertex});
             triangleTexcoords.push_back({c[0].texcoord, c[k].texcoord, c[k + 1].texcoord});
             triangleFace.push_back(f);
         }
@@ -518,13 +529,13 @@ ReadResult readOBJ(const std::string& path, const ReadOptions& options)
     }
     if (!scan.texcoords.empty() && allTexcoords) {
         Mesh& mesh = result.mesh;
-        std::vector<long long> chosen(static_cast<std::size_t>(mesh.nVertices()), -1);
+        std::vector<int> chosen(static_cast<std::size_t>(mesh.nVertices()), -1);
         int seams = 0;
         for (std::size_t t = 0; t < triangles.size(); ++t) {
             for (int k = 0; k < 3; ++k) {
                 const int v = vertexMap[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(k)])];
-                const long long vt = triangleTexcoords[t][static_cast<std::size_t>(k)];
-                long long& c = chosen[static_cast<std::size_t>(v)];
+                const int vt = triangleTexcoords[t][static_cast<std::size_t>(k)];
+                int& c = chosen[static_cast<std::size_t>(v)];
                 if (c < 0) {
                     c = vt;
                     mesh.texcoord[static_cast<std::size_t>(v)] = scan.texcoords[static_cast<std::size_t>(vt)];
