@@ -397,6 +397,49 @@ TEST_CASE("meshes with boundaries and higher genus survive the round trip with t
     }
 }
 
+TEST_CASE("randomly damaged files load as sound meshes or are refused in one line", "[io][validation]")
+{
+    std::vector<std::string> originals;
+    for (const char* file : {"texcoords_vtvn.obj", "cube_quads.obj", "groups.obj", "moebius.obj"}) {
+        std::ifstream in(dataPath(file), std::ios::binary);
+        originals.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string alphabet = "0123456789 -+./#\r\n\tvfte";
+    std::mt19937 rng(4242);
+    auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+    const std::string path = test::scratchPath("damaged.obj");
+    int accepted = 0, refused = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::string text = originals[pick(originals.size())];
+        for (int edits = 1 + static_cast<int>(pick(3)); edits > 0 && !text.empty(); --edits) {
+            const std::size_t at = pick(text.size());
+            switch (pick(4)) {
+            case 0: text.insert(at, 1, alphabet[pick(alphabet.size())]); break;
+            case 1: text.erase(at, 1); break;
+            case 2: text[at] = static_cast<char>(pick(256)); break;
+            default: text.insert(at, text.substr(at, pick(40))); break;
+            }
+        }
+        writeText(path, text);
+        ReadOptions options;
+        options.triangulate = trial % 2 == 0;
+        try {
+            const Mesh m = readOBJ(path, options).mesh;
+            ++accepted;
+            const std::vector<std::string> violations = test::halfedgeViolations(m);
+            if (!violations.empty()) FAIL("accepted an unsound mesh:\n" << text << "\n" << test::joinLines(violations));
+            for (const Vector3& p : m.position) REQUIRE(p.allFinite());
+        } catch (const MeshError& e) {
+            ++refused;
+            const std::string message = e.what();
+            if (message.find('\n') != std::string::npos || test::messageLine(message, path) < 0)
+                FAIL("bad message '" << message << "' for:\n" << text);
+        }
+    }
+    CHECK(accepted > 100);  // the damage is varied: some survives, much does not
+    CHECK(refused > 100);
+}
+
 TEST_CASE("writing to a place that cannot be written is a MeshError", "[io]")
 {
     const Mesh m = test::octahedron();
