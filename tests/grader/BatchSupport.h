@@ -25,7 +25,7 @@ struct CommandRun {
 inline CommandRun runCommand(const std::string& command)
 {
     const std::string output = temporaryPath("command-output.txt");
-    const int status = std::system((command + " > " + output + " 2>&1").c_str());
+    const int status = std::system(("(" + command + ") > " + output + " 2>&1").c_str());
     CommandRun run;
     run.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::ifstream in(output);
