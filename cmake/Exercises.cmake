@@ -30,6 +30,8 @@ foreach(_chapter ${_chapters})
     set(DEC_UNIT_NAME_${_id} "${_chapter}/${_stem}")
     add_library(student_${_id} OBJECT ${DEC_ASSIGNMENTS_DIR}/${_chapter}/${_source})
     target_link_libraries(student_${_id} PRIVATE dec_framework)
+    # Stubs name parameters they do not use yet.
+    target_compile_options(student_${_id} PRIVATE -Wno-unused-parameter)
     if(DEC_HAVE_SOLUTIONS)
       if(NOT EXISTS ${DEC_SOLUTIONS_DIR}/${_chapter}/${_source})
         message(FATAL_ERROR "solutions/${_chapter}/${_source} is missing: solutions/ must mirror assignments/")

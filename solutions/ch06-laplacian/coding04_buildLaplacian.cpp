@@ -1,0 +1,36 @@
+#include <dec/Mesh.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dec {
+
+void Mesh::buildLaplacian(SparseMatrix<double>& L) const
+{
+    const int n = nVertices();
+    if (static_cast<int>(vertexIndex.size()) != n)
+        throw std::logic_error("Mesh::buildLaplacian: vertexIndex has " + std::to_string(vertexIndex.size()) +
+                               " entries for " + std::to_string(n) + " vertices; call indexVertices() first");
+
+    // Each edge ij adds its weight w to L_ii and L_jj and −w to L_ij and L_ji; setFromTriplets
+    // sums the contributions landing on the same diagonal entry. On a boundary edge one of the
+    // two cotangents is 0 (HalfEdge::cotan of a boundary halfedge), which is the natural
+    // (Neumann) boundary condition of the finite element derivation.
+    std::vector<Triplet<double>> entries;
+    entries.reserve(4 * static_cast<std::size_t>(nEdges()));
+    for (Edge e : edges()) {
+        const HalfEdge h = e.halfedge();
+        const int i = vertexIndex[h.vertex()];
+        const int j = vertexIndex[h.tipVertex()];
+        const double w = 0.5 * (h.cotan() + h.flip().cotan());
+        entries.emplace_back(i, j, -w);
+        entries.emplace_back(j, i, -w);
+        entries.emplace_back(i, i, w);
+        entries.emplace_back(j, j, w);
+    }
+    L = SparseMatrix<double>(n, n);
+    L.setFromTriplets(entries.begin(), entries.end());
+}
+
+}  // namespace dec
