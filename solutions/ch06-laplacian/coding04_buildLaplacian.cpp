@@ -9,9 +9,10 @@ namespace dec {
 void Mesh::buildLaplacian(SparseMatrix<double>& L) const
 {
     const int n = nVertices();
-    if (static_cast<int>(vertexIndex.size()) != n)
-        throw std::logic_error("Mesh::buildLaplacian: vertexIndex has " + std::to_string(vertexIndex.size()) +
-                               " entries for " + std::to_string(n) + " vertices; call indexVertices() first");
+    for (Vertex v : vertices())
+        if (vertexIndex[v] < 0 || vertexIndex[v] >= n)
+            throw std::logic_error("Mesh::buildLaplacian: vertex " + std::to_string(v.index()) + " has index " +
+                                   std::to_string(vertexIndex[v]) + "; call indexVertices() first");
 
     // Each edge ij adds its weight w to L_ii and L_jj and −w to L_ij and L_ji; setFromTriplets
     // sums the contributions landing on the same diagonal entry. On a boundary edge one of the

@@ -9,7 +9,7 @@ void Mesh::computeImplicitMeanCurvatureFlow(double h, int steps)
 {
     if (!(h > 0.0)) throw std::invalid_argument("mean curvature flow: the time step must be positive, not " + std::to_string(h));
     if (steps < 0) throw std::invalid_argument("mean curvature flow: the number of steps must not be negative");
-    if (static_cast<int>(vertexIndex.size()) != nVertices()) indexVertices();
+    indexVertices();  // the rows of A and of the right-hand side
 
     const int n = nVertices();
     for (int step = 0; step < steps; ++step) {
