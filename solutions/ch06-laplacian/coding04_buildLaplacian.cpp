@@ -9,10 +9,18 @@ namespace dec {
 void Mesh::buildLaplacian(SparseMatrix<double>& L) const
 {
     const int n = nVertices();
-    for (Vertex v : vertices())
-        if (vertexIndex[v] < 0 || vertexIndex[v] >= n)
-            throw std::logic_error("Mesh::buildLaplacian: vertex " + std::to_string(v.index()) + " has index " +
-                                   std::to_string(vertexIndex[v]) + "; call indexVertices() first");
+    // Rows come from vertexIndex: it must number the vertices 0..n-1, each once.
+    std::vector<int> owner(static_cast<std::size_t>(n), -1);
+    for (Vertex v : vertices()) {
+        const int i = vertexIndex[v];
+        if (i < 0 || i >= n)
+            throw std::logic_error("Mesh::buildLaplacian: vertex " + std::to_string(v.index()) + " has index " + std::to_string(i) +
+                                   ", outside 0.." + std::to_string(n - 1) + "; call indexVertices() first");
+        if (owner[static_cast<std::size_t>(i)] >= 0)
+            throw std::logic_error("Mesh::buildLaplacian: vertices " + std::to_string(owner[static_cast<std::size_t>(i)]) + " and " +
+                                   std::to_string(v.index()) + " share the index " + std::to_string(i) + " (indexVertices)");
+        owner[static_cast<std::size_t>(i)] = v.index();
+    }
 
     // Each edge ij adds its weight w to L_ii and L_jj and −w to L_ij and L_ji; setFromTriplets
     // sums the contributions landing on the same diagonal entry. On a boundary edge one of the
