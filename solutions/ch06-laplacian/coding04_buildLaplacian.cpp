@@ -22,12 +22,13 @@ void Mesh::buildLaplacian(SparseMatrix<double>& L) const
         owner[static_cast<std::size_t>(i)] = v.index();
     }
 
-    // Each edge ij adds its weight w to L_ii and L_jj and −w to L_ij and L_ji; setFromTriplets
-    // sums the contributions landing on the same diagonal entry. On a boundary edge one of the
-    // two cotangents is 0 (HalfEdge::cotan of a boundary halfedge), which is the natural
-    // (Neumann) boundary condition of the finite element derivation.
+    // Each edge ij adds its weight w to L_ii and L_jj and −w to L_ij and L_ji. The diagonal is
+    // summed in a vector first, so setFromTriplets sorts 2|E| + |V| entries instead of 4|E|.
+    // On a boundary edge one of the two cotangents is 0 (HalfEdge::cotan of a boundary
+    // halfedge), which is the natural (Neumann) boundary condition of the finite element view.
     std::vector<Triplet<double>> entries;
-    entries.reserve(4 * static_cast<std::size_t>(nEdges()));
+    entries.reserve(2 * static_cast<std::size_t>(nEdges()) + static_cast<std::size_t>(n));
+    std::vector<double> diagonal(static_cast<std::size_t>(n), 0.0);
     for (Edge e : edges()) {
         const HalfEdge h = e.halfedge();
         const int i = vertexIndex[h.vertex()];
@@ -35,9 +36,10 @@ void Mesh::buildLaplacian(SparseMatrix<double>& L) const
         const double w = 0.5 * (h.cotan() + h.flip().cotan());
         entries.emplace_back(i, j, -w);
         entries.emplace_back(j, i, -w);
-        entries.emplace_back(i, i, w);
-        entries.emplace_back(j, j, w);
+        diagonal[static_cast<std::size_t>(i)] += w;
+        diagonal[static_cast<std::size_t>(j)] += w;
     }
+    for (int i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[static_cast<std::size_t>(i)]);
     L = SparseMatrix<double>(n, n);
     L.setFromTriplets(entries.begin(), entries.end());
 }

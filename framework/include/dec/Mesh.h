@@ -107,7 +107,7 @@ public:
     void buildLaplacian(SparseMatrix<double>& L) const;
 
     // Coding 5 (ch06): solve Δφ = ρ, i.e. L φ = −M (ρ − ρ̄), where ρ̄ is the area-weighted mean
-    // of ρ (a closed surface admits no constant source). Returns φ with zero mean.
+    // of ρ (a closed surface admits no constant source). Returns φ with area-weighted mean 0.
     void solveScalarPoissonProblem(const VertexData<double>& rho, VertexData<double>& phi) const;
 
     // Coding 6 (ch06): the backward Euler operator A = M + h L for a step of size h.
