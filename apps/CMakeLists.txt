@@ -1,6 +1,6 @@
 # Programs. Each exists in a student build (linking assignments/) and, when solutions/ is in the
 # tree, a reference build (linking solutions/).
-add_library(dec_app_common STATIC common/CommandLine.cpp common/LoadMesh.cpp)
+add_library(dec_app_common STATIC common/CommandLine.cpp common/LoadMesh.cpp common/Reexec.cpp)
 target_include_directories(dec_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(dec_app_common PUBLIC dec_framework)
 
@@ -23,3 +23,12 @@ function(dec_add_flavored_program name objects)
 endfunction()
 
 dec_add_flavored_program(dec dec_commands nlohmann_json::nlohmann_json)
+
+# The viewer: the core lives in framework/viewer (dec_viewer); main.cpp and one file per chapter
+# here. Every chapter file registers itself (DEC_VIEWER_CHAPTER), so adding one needs no edit.
+if(TARGET dec_viewer)
+  file(GLOB DEC_VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+  add_library(viewer_objects OBJECT ${DEC_VIEWER_APP_SOURCES})
+  target_link_libraries(viewer_objects PRIVATE dec_app_common dec_viewer)
+  dec_add_flavored_program(viewer viewer_objects dec_viewer)
+endif()

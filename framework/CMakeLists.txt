@@ -9,3 +9,8 @@ if(DEC_HAVE_CHOLMOD)
   target_include_directories(dec_framework PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(dec_framework PRIVATE ${CHOLMOD_LIBRARY})
 endif()
+
+# The OpenGL viewer core (GLFW + OpenGL 3.3 + GLM), when those are installed.
+if(DEC_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()

@@ -2,16 +2,13 @@
 // assignments/; `dec --reference ...` hands over to `dec-reference`, which links solutions/.
 
 #include "Command.h"
+#include "../common/Reexec.h"
 
 #include <dec/LinearAlgebra.h>
 #include <dec/MeshBuilder.h>
 #include <dec/NotImplemented.h>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <climits>
-#include <cstring>
 #include <iostream>
 
 namespace dec::app {
@@ -38,39 +35,13 @@ void printOverview(std::ostream& out)
            "`dec COMMAND --help` describes one command.\n";
 }
 
-std::string selfDirectory()
-{
-    char buffer[PATH_MAX];
-    const ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-    if (n <= 0) return ".";
-    std::string path(buffer, static_cast<std::size_t>(n));
-    return path.substr(0, path.rfind('/'));
-}
-
-// Replaces this process by dec-reference with the same arguments.
-int runReference(int argc, char** argv)
-{
-    const std::string target = selfDirectory() + "/dec-reference";
-    if (access(target.c_str(), X_OK) != 0) {
-        std::cerr << "dec: --reference needs the reference build (dec-reference), which this tree does not have: "
-                     "solutions/ is not part of a student release\n";
-        return 2;
-    }
-    std::vector<char*> args(argv, argv + argc);
-    args[0] = const_cast<char*>(target.c_str());
-    args.push_back(nullptr);
-    execv(target.c_str(), args.data());
-    std::cerr << "dec: cannot start " << target << ": " << std::strerror(errno) << '\n';
-    return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
     const bool reference = std::find(args.begin(), args.end(), "--reference") != args.end();
-    if (reference && !dec::isReferenceBuild()) return runReference(argc, argv);
+    if (reference && !dec::isReferenceBuild()) return dec::cli::handOverToReference("dec", argc, argv);
     args.erase(std::remove(args.begin(), args.end(), "--reference"), args.end());
 
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {

@@ -1,0 +1,36 @@
+# dec_viewer: camera, shaders, mesh buffers, colormaps, text overlay, picking, PNG files and
+# offscreen rendering, for the `viewer` program in apps/viewer. Built only when GLFW, GLM and
+# OpenGL are all found; otherwise the rest of the project builds without it.
+find_package(glfw3 3.3 QUIET)
+find_package(glm QUIET)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL QUIET)
+find_package(ZLIB QUIET)
+
+set(_missing "")
+if(NOT glfw3_FOUND)
+  list(APPEND _missing "GLFW 3.3 (libglfw3-dev)")
+endif()
+if(NOT glm_FOUND)
+  list(APPEND _missing "GLM (libglm-dev)")
+endif()
+if(NOT OpenGL_FOUND)
+  list(APPEND _missing "OpenGL (libgl-dev)")
+endif()
+if(_missing)
+  string(REPLACE ";" ", " _missing "${_missing}")
+  message(STATUS "Viewer disabled: not found: ${_missing}")
+  return()
+endif()
+
+file(GLOB DEC_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(dec_viewer STATIC ${DEC_VIEWER_SOURCES})
+target_include_directories(dec_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dec_viewer PUBLIC dec_framework glm::glm PRIVATE glfw OpenGL::GL)
+target_compile_definitions(dec_viewer PUBLIC GLM_FORCE_CTOR_INIT)
+if(ZLIB_FOUND)
+  # PNG files are deflate-compressed with zlib when it is there, written uncompressed otherwise.
+  target_compile_definitions(dec_viewer PRIVATE DEC_VIEWER_HAVE_ZLIB)
+  target_link_libraries(dec_viewer PRIVATE ZLIB::ZLIB)
+endif()
+message(STATUS "Viewer enabled (PNG compression: ${ZLIB_FOUND})")

@@ -1,0 +1,45 @@
+#include "VertexArray.h"
+
+#include <cstdint>
+
+namespace dec::viewer {
+
+VertexArray::VertexArray(std::vector<int> attributeSizes)
+{
+    for (int s : attributeSizes) floatsPerVertex_ += s;
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    std::uintptr_t offset = 0;
+    for (std::size_t i = 0; i < attributeSizes.size(); ++i) {
+        glEnableVertexAttribArray(static_cast<GLuint>(i));
+        glVertexAttribPointer(static_cast<GLuint>(i), attributeSizes[i], GL_FLOAT, GL_FALSE,
+                              floatsPerVertex_ * static_cast<GLsizei>(sizeof(float)), reinterpret_cast<const void*>(offset));
+        offset += static_cast<std::uintptr_t>(attributeSizes[i]) * sizeof(float);
+    }
+    glBindVertexArray(0);
+}
+
+VertexArray::~VertexArray()
+{
+    glDeleteBuffers(1, &vbo_);
+    glDeleteVertexArrays(1, &vao_);
+}
+
+void VertexArray::upload(const std::vector<float>& interleaved)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
+    count_ = static_cast<int>(interleaved.size()) / floatsPerVertex_;
+}
+
+void VertexArray::draw(GLenum primitive) const
+{
+    if (count_ == 0) return;
+    glBindVertexArray(vao_);
+    glDrawArrays(primitive, 0, count_);
+    glBindVertexArray(0);
+}
+
+}  // namespace dec::viewer
