@@ -20,6 +20,7 @@ Renderer::Renderer()
     uploadColormap(Colormap::Sequential);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
+    glDisable(GL_DITHER);  // the same colour gives the same bytes: plain grey stays exactly grey
 }
 
 Renderer::~Renderer() { glDeleteTextures(1, &colormapTexture_); }
@@ -42,6 +43,7 @@ void Renderer::uploadColormap(Colormap map)
 
 void Renderer::upload(const Mesh& mesh, const Scene& scene, const std::vector<Vector3>& fallbackNormals)
 {
+    closed_ = mesh.isClosed();
     const bool ownNormals = scene.normals.size() == static_cast<std::size_t>(mesh.nVertices());
     surface_.upload(surfaceCorners(mesh, ownNormals ? scene.normals : fallbackNormals, scene.coloring));
     plane_.upload(scene.planePositions.empty() ? std::vector<float>{} : planeCorners(mesh, scene.planePositions, scene.coloring));
@@ -86,7 +88,9 @@ void Renderer::drawCorners(const VertexArray& corners, const glm::mat4& modelVie
     const bool scalar = coloring_.source == Source::VertexScalar || coloring_.source == Source::FaceScalar;
     p.set("uColoring", scalar ? 1 : coloring_.source == Source::Checkerboard ? 2 : 0);
     p.set("uColor", coloring_.color);
-    p.set("uBackColor", glm::vec3(0.80f, 0.66f, 0.52f));  // a warm tint marks the back side of open surfaces
+    // A warm tint marks the back side of open surfaces (on closed ones it only shows as a fringe
+    // along the silhouette).
+    p.set("uBackColor", closed_ ? coloring_.color : glm::vec3(0.80f, 0.66f, 0.52f));
     p.set("uRange", glm::vec2(static_cast<float>(coloring_.range.min), static_cast<float>(coloring_.range.max)));
     p.set("uIsolines", coloring_.isolines);
     p.set("uCheckerSize", static_cast<float>(coloring_.checkerSize > 0 ? coloring_.checkerSize : 0.1));

@@ -58,6 +58,7 @@ private:
     std::vector<std::unique_ptr<VertexArray>> lines_;
     std::vector<float> lineWidths_;
     float markerSize_ = 12.0f;
+    bool closed_ = true;
     SurfaceColoring coloring_;  // the scene's settings, without its values
     Colormap uploadedColormap_ = Colormap::Sequential;
     Vector2 planeMin_ = Vector2::Zero(), planeMax_ = Vector2::Ones();

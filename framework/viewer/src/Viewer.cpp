@@ -44,7 +44,16 @@ struct Viewer::Impl final : WindowInput {
     void startMode(int variant);
     void bindCoreKeys();
     void selectVariant(int index);
-    void requestFit() { fitPending = true; redraw = true; }
+    // Frames the mesh as it is now; the camera is fitted when the next frame's size is known.
+    void requestFit()
+    {
+        // The sphere around the bounding box centre through the farthest vertex.
+        fitCentre = 0.5 * (mesh.boundingBoxMin() + mesh.boundingBoxMax());
+        fitRadius = 0.0;
+        for (const Vector3& p : mesh.position) fitRadius = std::max(fitRadius, (p - fitCentre).norm());
+        fitPending = true;
+        redraw = true;
+    }
 
     Viewport mainViewport(int w, int h) const { return scene.planePositions.empty() ? Viewport{0, 0, w, h} : Viewport{0, 0, w / 2, h}; }
     void drawFrame(int width, int height);
@@ -77,6 +86,8 @@ struct Viewer::Impl final : WindowInput {
 
     Camera camera;
     bool fitPending = true;
+    Vector3 fitCentre = Vector3::Zero();
+    double fitRadius = 1.0;
     DisplaySettings display;
     bool showHelp = false;
     KeyBindings coreKeys, modeKeys;
@@ -106,6 +117,7 @@ Viewer::Impl::Impl(Viewer& o, Mesh m, std::unique_ptr<Mode> md, ViewerOptions op
         throw ViewerError(e.what());
     }
     normals = shadingNormals(mesh);
+    requestFit();  // framing the mesh as loaded, before any key can change it
     window->setInput(this);
 }
 
@@ -171,11 +183,7 @@ void Viewer::Impl::drawFrame(int width, int height)
 {
     const Viewport main = mainViewport(width, height);
     if (fitPending) {
-        // The sphere around the bounding box centre through the farthest vertex.
-        const Vector3 centre = 0.5 * (mesh.boundingBoxMin() + mesh.boundingBoxMax());
-        double radius = 0.0;
-        for (const Vector3& p : mesh.position) radius = std::max(radius, (p - centre).norm());
-        camera.fit(toGlm(centre), static_cast<float>(radius), main.aspect());
+        camera.fit(toGlm(fitCentre), static_cast<float>(fitRadius), main.aspect());
         fitPending = false;
     }
     if (sceneDirty) {
@@ -200,16 +208,17 @@ void Viewer::Impl::drawOverlay(int width, int height)
     if (showHelp) drawHelp(o, height, s);
 }
 
-// Two lines: the mode, its variant and parameters; then the mesh and the last message.
+// Two lines: the mode, its variant and parameters; then the last message (if any) and the mesh.
 void Viewer::Impl::drawStatus(Overlay& o, int width, int height, int s)
 {
     std::string modeLine = mode->title() + ": " + variants[static_cast<std::size_t>(variant)].label;
     const std::string extra = mode->status();
     if (!extra.empty()) modeLine += "  |  " + extra;
+    const std::size_t slash = options.meshName.find_last_of('/');
     std::ostringstream meshLine;
-    meshLine << options.meshName << "  V " << mesh.nVertices() << "  E " << mesh.nEdges() << "  F " << mesh.nFaces();
+    meshLine << (slash == std::string::npos ? options.meshName : options.meshName.substr(slash + 1)) << "  V "
+             << mesh.nVertices() << "  E " << mesh.nEdges() << "  F " << mesh.nFaces();
     if (!options.buildLabel.empty()) meshLine << "  [" << options.buildLabel << "]";
-    if (!lastMessage.empty()) meshLine << "  |  ";
     const std::string hint = "h: help";
 
     const float pad = 4.0f * static_cast<float>(s), lineHeight = static_cast<float>(font::kLineHeight * s);
@@ -219,12 +228,14 @@ void Viewer::Impl::drawStatus(Overlay& o, int width, int height, int s)
     o.rect(0, top, static_cast<float>(width), static_cast<float>(height) - top, kPanel);
     o.text(pad, top + pad, fitColumns(modeLine, columns - static_cast<int>(hint.size()) - 2), kText, s);
     o.text(static_cast<float>(width) - pad - static_cast<float>(font::textWidth(hint) * s), top + pad, hint, kDim, s);
-    const std::string stats = fitColumns(meshLine.str(), columns);
-    o.text(pad, top + pad + lineHeight, stats, kDim, s);
-    const int left = columns - static_cast<int>(stats.size());
-    if (!lastMessage.empty() && left > 3)
-        o.text(pad + advance * static_cast<float>(stats.size()), top + pad + lineHeight, fitColumns(lastMessage, left),
-               lastIsError ? kErrorText : kText, s);
+    float x = pad;
+    if (!lastMessage.empty()) {
+        const std::string shown = fitColumns(lastMessage, columns);
+        o.text(x, top + pad + lineHeight, shown, lastIsError ? kErrorText : kText, s);
+        x += advance * static_cast<float>(shown.size() + 5);
+    }
+    const int left = static_cast<int>((static_cast<float>(width) - pad - x) / advance);
+    if (left > 8) o.text(x, top + pad + lineHeight, fitColumns(meshLine.str(), left), kDim, s);
 }
 
 void Viewer::Impl::drawLegend(Overlay& o, int width, int s)
