@@ -49,8 +49,9 @@ const char* const kUsage =
     "\n"
     "--screenshot renders one frame of --size pixels (default 1280x800) offscreen, writes it as PNG and\n"
     "exits; without a display it runs itself under xvfb-run (package xvfb) with Mesa's software OpenGL.\n"
-    "--overlay chooses the text drawn on it (default all). --frames N also renders N frames and prints\n"
-    "the mean time per frame. Exit status: 0, 1 on errors, 2 on usage errors, 3 when an exercise the\n"
+    "--overlay chooses the text drawn on it (default all). --frames N first draws N frames as the window\n"
+    "would (without multisampling on software OpenGL) and prints the mean wall-clock and CPU time per\n"
+    "frame. Exit status: 0, 1 on errors, 2 on usage errors, 3 when an exercise the\n"
     "view needs is not implemented (the picture is still written, with the message in it).\n";
 
 std::vector<ViewerChapter> sortedChapters()
@@ -229,9 +230,9 @@ int run(int argc, char** argv, const std::vector<std::string>& argList)
         return 0;
     }
     if (frames > 0) {
-        const double ms = viewer.measureFrameTime(width, height, static_cast<int>(frames));
-        std::cout << "frame time: " << ms << " ms (" << frames << " frames of " << width << "x" << height << ", "
-                  << viewer.mesh().nFaces() << " faces)\n";
+        const auto time = viewer.measureFrameTime(width, height, static_cast<int>(frames));
+        std::cout << "frame time: " << time.wallMs << " ms wall, " << time.cpuMs << " ms CPU (" << frames << " frames of "
+                  << width << "x" << height << ", " << viewer.mesh().nFaces() << " faces)\n";
     }
     const std::string out = args.value("--screenshot");
     dec::viewer::writePNG(viewer.render(width, height), out);

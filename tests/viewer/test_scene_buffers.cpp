@@ -24,36 +24,56 @@ TEST_CASE("the viewer's own normals of a symmetric solid point straight out", "[
     CHECK((shadingNormals(roof)[0] - expected).norm() < 1e-12);
 }
 
-TEST_CASE("surface corners carry positions, normals and the coloring's values", "[viewer][buffers]")
+TEST_CASE("surface geometry shares vertices unless values are per face", "[viewer][buffers]")
+{
+    const Mesh octahedron = test::octahedron();
+    SurfaceColoring coloring;
+    coloring.source = SurfaceColoring::Source::VertexScalar;
+    coloring.values = {0, 1, 2, 3, 4};  // one value short: the last vertex gets NaN
+    const SurfaceGeometry shared = surfaceGeometry(octahedron, shadingNormals(octahedron), coloring);
+    REQUIRE(shared.vertexCount() == 6);
+    CHECK(shared.triangles.size() == 3 * 8);
+    CHECK(shared.edges.size() == 2 * 12);
+    for (Vertex v : octahedron.vertices()) {
+        const float* p = &shared.vertices[static_cast<std::size_t>(v.index() * kSurfaceVertexFloats)];
+        CHECK(p[0] == float(octahedron.position[v].x()));
+        CHECK(p[2] == float(octahedron.position[v].z()));
+        CHECK(p[5] == Approx(octahedron.position[v].z()));  // the normal of a vertex ±e_i is ±e_i
+        if (v.index() < 5) CHECK(p[6] == float(v.index()));
+        else CHECK(std::isnan(p[6]));
+    }
+    // The triangles list each face's vertices in order, the edges each edge's two ends.
+    std::size_t k = 0;
+    for (Face f : octahedron.faces())
+        for (Vertex v : f.vertices()) CHECK(shared.triangles[k++] == static_cast<unsigned>(v.index()));
+    for (Edge e : octahedron.edges()) {
+        CHECK(shared.edges[2 * static_cast<std::size_t>(e.index())] == static_cast<unsigned>(e.halfedge().vertex().index()));
+        CHECK(shared.edges[2 * static_cast<std::size_t>(e.index()) + 1] == static_cast<unsigned>(e.halfedge().tipVertex().index()));
+    }
+
+    // Per-face values: three vertices per face, each carrying its face's value.
+    coloring.source = SurfaceColoring::Source::FaceScalar;
+    coloring.values = {10, 11, 12, 13, 14, 15, 16, 17};
+    const SurfaceGeometry split = surfaceGeometry(octahedron, {}, coloring);
+    REQUIRE(split.vertexCount() == 3 * 8);
+    CHECK(split.edges.size() == 2 * 3 * 8);
+    for (int corner = 0; corner < 24; ++corner)
+        CHECK(split.vertices[static_cast<std::size_t>(corner * kSurfaceVertexFloats + 6)] == float(10 + corner / 3));
+}
+
+TEST_CASE("the flat view puts vertices at their plane positions", "[viewer][buffers]")
 {
     const Mesh triangle = test::singleTriangle();
-    SurfaceColoring coloring;
-    coloring.source = SurfaceColoring::Source::FaceScalar;
-    coloring.values = {2.5};
-    const std::vector<float> corners = surfaceCorners(triangle, shadingNormals(triangle), coloring);
-    REQUIRE(corners.size() == 3 * kSurfaceCornerFloats);
-    int k = 0;
-    for (Vertex v : triangle.face(0).vertices()) {
-        const float* c = &corners[static_cast<std::size_t>(k++ * kSurfaceCornerFloats)];
-        CHECK(c[0] == float(triangle.position[v].x()));
-        CHECK(c[1] == float(triangle.position[v].y()));
-        CHECK(c[5] == Approx(1.0f));  // normal (0, 0, 1)
-        CHECK(c[6] == 2.5f);
-    }
-    // Missing values are NaN, which the shader paints magenta.
-    coloring.source = SurfaceColoring::Source::VertexScalar;
-    coloring.values = {1.0};
-    const std::vector<float> partial = surfaceCorners(triangle, {}, coloring);
-    int nan = 0;
-    for (int i = 0; i < 3; ++i) nan += std::isnan(partial[static_cast<std::size_t>(i * kSurfaceCornerFloats + 6)]);
-    CHECK(nan == 2);
-
-    std::vector<Vector2> plane = {Vector2(5, 6), Vector2(7, 8), Vector2(9, 10)};
-    const std::vector<float> flat = planeCorners(triangle, plane, coloring);
-    k = 0;
-    for (Vertex v : triangle.face(0).vertices()) {
-        CHECK(flat[static_cast<std::size_t>(k * kSurfaceCornerFloats)] == float(plane[v.index()].x()));
-        CHECK(flat[static_cast<std::size_t>(k++ * kSurfaceCornerFloats + 2)] == 0.0f);
+    const std::vector<Vector2> plane = {Vector2(5, 6), Vector2(7, 8), Vector2(9, 10)};
+    const SurfaceGeometry flat = planeGeometry(triangle, plane, SurfaceColoring{});
+    REQUIRE(flat.vertexCount() == 3);
+    for (int v = 0; v < 3; ++v) {
+        const float* p = &flat.vertices[static_cast<std::size_t>(v * kSurfaceVertexFloats)];
+        CHECK(p[0] == float(plane[static_cast<std::size_t>(v)].x()));
+        CHECK(p[1] == float(plane[static_cast<std::size_t>(v)].y()));
+        CHECK(p[2] == 0.0f);
+        CHECK(p[5] == 1.0f);
+        CHECK(std::isnan(p[6]));  // a uniform coloring has no values
     }
 }
 

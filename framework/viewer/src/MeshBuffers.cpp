@@ -5,39 +5,55 @@
 namespace dec::viewer {
 namespace {
 
-float scalarAt(const SurfaceColoring& coloring, int vertex, int face)
+double valueOf(const SurfaceColoring& coloring, SurfaceColoring::Source source, int index)
 {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    double value = nan;
-    if (coloring.source == SurfaceColoring::Source::VertexScalar && vertex < static_cast<int>(coloring.values.size()))
-        value = coloring.values[static_cast<std::size_t>(vertex)];
-    if (coloring.source == SurfaceColoring::Source::FaceScalar && face < static_cast<int>(coloring.values.size()))
-        value = coloring.values[static_cast<std::size_t>(face)];
-    return static_cast<float>(value);
+    if (coloring.source != source || index >= static_cast<int>(coloring.values.size()))
+        return std::numeric_limits<double>::quiet_NaN();
+    return coloring.values[static_cast<std::size_t>(index)];
+}
+
+void appendVertex(std::vector<float>& out, const Vector3& p, const Vector3& n, double scalar, const Vector2& uv)
+{
+    out.insert(out.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z()),
+                           static_cast<float>(scalar), float(uv.x()), float(uv.y())});
 }
 
 template <class PositionOf, class NormalOf>
-std::vector<float> corners(const Mesh& mesh, const SurfaceColoring& coloring, PositionOf position, NormalOf normal)
+SurfaceGeometry geometry(const Mesh& mesh, const SurfaceColoring& coloring, PositionOf position, NormalOf normal)
 {
-    std::vector<float> out;
-    out.reserve(static_cast<std::size_t>(mesh.nFaces()) * 3 * kSurfaceCornerFloats);
-    for (Face f : mesh.faces()) {
-        for (Vertex v : f.vertices()) {
-            const Vector3 p = position(v);
-            const Vector3 n = normal(v);
-            const Vector2 uv = mesh.hasTexcoords ? mesh.texcoord[v] : Vector2(0, 0);
-            out.insert(out.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z()),
-                                   scalarAt(coloring, v.index(), f.index()), float(uv.x()), float(uv.y())});
+    using Source = SurfaceColoring::Source;
+    SurfaceGeometry g;
+    auto uv = [&](Vertex v) { return mesh.hasTexcoords ? mesh.texcoord[v] : Vector2(0, 0); };
+    if (coloring.source == Source::FaceScalar) {
+        g.vertices.reserve(static_cast<std::size_t>(mesh.nFaces()) * 3 * kSurfaceVertexFloats);
+        unsigned next = 0;
+        for (Face f : mesh.faces()) {
+            const double value = valueOf(coloring, Source::FaceScalar, f.index());
+            for (Vertex v : f.vertices()) appendVertex(g.vertices, position(v), normal(v), value, uv(v));
+            g.triangles.insert(g.triangles.end(), {next, next + 1, next + 2});
+            g.edges.insert(g.edges.end(), {next, next + 1, next + 1, next + 2, next + 2, next});
+            next += 3;
         }
+        return g;
     }
-    return out;
+    g.vertices.reserve(static_cast<std::size_t>(mesh.nVertices()) * kSurfaceVertexFloats);
+    for (Vertex v : mesh.vertices())
+        appendVertex(g.vertices, position(v), normal(v), valueOf(coloring, Source::VertexScalar, v.index()), uv(v));
+    g.triangles.reserve(static_cast<std::size_t>(mesh.nFaces()) * 3);
+    for (Face f : mesh.faces())
+        for (Vertex v : f.vertices()) g.triangles.push_back(static_cast<unsigned>(v.index()));
+    g.edges.reserve(static_cast<std::size_t>(mesh.nEdges()) * 2);
+    for (Edge e : mesh.edges())
+        g.edges.insert(g.edges.end(), {static_cast<unsigned>(e.halfedge().vertex().index()),
+                                       static_cast<unsigned>(e.halfedge().tipVertex().index())});
+    return g;
 }
 
 }  // namespace
 
-std::vector<float> surfaceCorners(const Mesh& mesh, const std::vector<Vector3>& normals, const SurfaceColoring& coloring)
+SurfaceGeometry surfaceGeometry(const Mesh& mesh, const std::vector<Vector3>& normals, const SurfaceColoring& coloring)
 {
-    return corners(
+    return geometry(
         mesh, coloring, [&](Vertex v) { return mesh.position[v]; },
         [&](Vertex v) {
             const std::size_t i = static_cast<std::size_t>(v.index());
@@ -45,9 +61,9 @@ std::vector<float> surfaceCorners(const Mesh& mesh, const std::vector<Vector3>& 
         });
 }
 
-std::vector<float> planeCorners(const Mesh& mesh, const std::vector<Vector2>& plane, const SurfaceColoring& coloring)
+SurfaceGeometry planeGeometry(const Mesh& mesh, const std::vector<Vector2>& plane, const SurfaceColoring& coloring)
 {
-    return corners(
+    return geometry(
         mesh, coloring,
         [&](Vertex v) {
             const std::size_t i = static_cast<std::size_t>(v.index());

@@ -17,9 +17,9 @@ void RenderTarget::release()
     multisampled_ = resolved_ = colorSamples_ = depthSamples_ = colorResolved_ = 0;
 }
 
-void RenderTarget::bind(int width, int height)
+void RenderTarget::bind(int width, int height, int samples)
 {
-    if (width != width_ || height != height_ || !multisampled_) {
+    if (width != width_ || height != height_ || samples != requestedSamples_ || !multisampled_) {
         release();
         GLint maxSamples = 0, maxSize = 0;
         glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -27,7 +27,8 @@ void RenderTarget::bind(int width, int height)
         if (width < 1 || height < 1 || width > maxSize || height > maxSize)
             throw std::runtime_error("cannot render a " + std::to_string(width) + "x" + std::to_string(height) +
                                      " frame: the OpenGL driver allows at most " + std::to_string(maxSize) + " pixels a side");
-        samples_ = std::min(4, std::max(maxSamples, 0));
+        requestedSamples_ = samples;
+        samples_ = std::clamp(samples, 0, std::max(maxSamples, 0));
         width_ = width;
         height_ = height;
 

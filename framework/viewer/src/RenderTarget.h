@@ -15,8 +15,9 @@ public:
     RenderTarget(const RenderTarget&) = delete;
     RenderTarget& operator=(const RenderTarget&) = delete;
 
-    // Makes the target width × height (re-allocating only when the size changes) and binds it.
-    void bind(int width, int height);
+    // Makes the target width × height with up to `samples` samples per pixel (0: no
+    // multisampling), re-allocating only when something changed, and binds it.
+    void bind(int width, int height, int samples);
     // Copies the finished frame into the window's framebuffer.
     void blitToWindow() const;
     // Resolves the samples and reads the frame back, top row first.
@@ -28,7 +29,7 @@ public:
 private:
     void release();
 
-    int width_ = 0, height_ = 0, samples_ = 0;
+    int width_ = 0, height_ = 0, samples_ = 0, requestedSamples_ = -1;
     GLuint multisampled_ = 0, colorSamples_ = 0, depthSamples_ = 0;
     GLuint resolved_ = 0, colorResolved_ = 0;
 };

@@ -13,6 +13,7 @@ namespace dec::viewer {
 Renderer::Renderer()
 {
     surfaceProgram_ = std::make_unique<ShaderProgram>("surface", shaders::surfaceVertex, nullptr, shaders::surfaceFragment);
+    edgeProgram_ = std::make_unique<ShaderProgram>("edges", shaders::edgeVertex, nullptr, shaders::edgeFragment);
     lineProgram_ = std::make_unique<ShaderProgram>("lines", shaders::lineVertex, shaders::lineGeometry, shaders::lineFragment);
     markerProgram_ = std::make_unique<ShaderProgram>("markers", shaders::markerVertex, nullptr, shaders::markerFragment);
     overlay_ = std::make_unique<Overlay>();
@@ -21,6 +22,10 @@ Renderer::Renderer()
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_PROGRAM_POINT_SIZE);
     glDisable(GL_DITHER);  // the same colour gives the same bytes: plain grey stays exactly grey
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string name = renderer ? renderer : "";
+    software_ = name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos ||
+                name.find("swrast") != std::string::npos;
 }
 
 Renderer::~Renderer() { glDeleteTextures(1, &colormapTexture_); }
@@ -45,8 +50,13 @@ void Renderer::upload(const Mesh& mesh, const Scene& scene, const std::vector<Ve
 {
     closed_ = mesh.isClosed();
     const bool ownNormals = scene.normals.size() == static_cast<std::size_t>(mesh.nVertices());
-    surface_.upload(surfaceCorners(mesh, ownNormals ? scene.normals : fallbackNormals, scene.coloring));
-    plane_.upload(scene.planePositions.empty() ? std::vector<float>{} : planeCorners(mesh, scene.planePositions, scene.coloring));
+    auto send = [](VertexArray& array, const SurfaceGeometry& g) {
+        array.upload(g.vertices);
+        array.uploadIndices(0, g.triangles);
+        array.uploadIndices(1, g.edges);
+    };
+    send(surface_, surfaceGeometry(mesh, ownNormals ? scene.normals : fallbackNormals, scene.coloring));
+    send(plane_, scene.planePositions.empty() ? SurfaceGeometry{} : planeGeometry(mesh, scene.planePositions, scene.coloring));
     if (!scene.planePositions.empty()) {
         planeMin_ = planeMax_ = scene.planePositions.front();
         for (const Vector2& p : scene.planePositions) planeMin_ = planeMin_.cwiseMin(p), planeMax_ = planeMax_.cwiseMax(p);
@@ -65,9 +75,9 @@ void Renderer::upload(const Mesh& mesh, const Scene& scene, const std::vector<Ve
     coloring_.values.clear();  // on the GPU now; only the settings are kept
 }
 
-void Renderer::beginFrame(int width, int height)
+void Renderer::beginFrame(int width, int height, bool antialiased)
 {
-    target_.bind(width, height);
+    target_.bind(width, height, antialiased ? 4 : 0);
     glClearColor(colors::background.r, colors::background.g, colors::background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
@@ -77,8 +87,8 @@ void Renderer::setViewport(const Viewport& v) const
     glViewport(v.x, target_.height() - v.y - v.height, v.width, v.height);  // GL counts rows from the bottom
 }
 
-void Renderer::drawCorners(const VertexArray& corners, const glm::mat4& modelView, const glm::mat4& projection,
-                           const DisplaySettings& settings, bool lit)
+void Renderer::drawMesh(const VertexArray& mesh, const glm::mat4& modelView, const glm::mat4& projection,
+                        const DisplaySettings& settings, bool lit)
 {
     using Source = SurfaceColoring::Source;
     ShaderProgram& p = *surfaceProgram_;
@@ -95,23 +105,32 @@ void Renderer::drawCorners(const VertexArray& corners, const glm::mat4& modelVie
     p.set("uIsolines", coloring_.isolines);
     p.set("uCheckerSize", static_cast<float>(coloring_.checkerSize > 0 ? coloring_.checkerSize : 0.1));
     p.set("uFlat", settings.flat ? 1 : 0);
-    p.set("uWireframe", settings.wireframe ? 1 : 0);
     p.set("uLit", lit ? 1 : 0);
     p.set("uColormap", 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, colormapTexture_);
-    // Push the surface slightly back so lines and markers lying on it stay visible.
+    // Push the surface slightly back so edges, lines and markers lying on it stay visible.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
-    corners.draw(GL_TRIANGLES);
+    // The back faces of a closed surface are always hidden: skipping them halves the work.
+    if (closed_ && lit) glEnable(GL_CULL_FACE);
+    mesh.drawIndexed(0, GL_TRIANGLES);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
+    if (settings.wireframe) {
+        edgeProgram_->use();
+        edgeProgram_->set("uModelView", modelView);
+        edgeProgram_->set("uProjection", projection);
+        edgeProgram_->set("uColor", glm::vec3(0.15f, 0.15f, 0.17f));
+        mesh.drawIndexed(1, GL_LINES);
+    }
 }
 
 void Renderer::drawSurface(const Camera& camera, const Viewport& viewport, const DisplaySettings& settings)
 {
     setViewport(viewport);
     const glm::mat4 view = camera.view(), projection = camera.projection(viewport.aspect());
-    drawCorners(surface_, view, projection, settings, true);
+    drawMesh(surface_, view, projection, settings, true);
 
     lineProgram_->use();
     lineProgram_->set("uModelView", view);
@@ -132,7 +151,7 @@ void Renderer::drawSurface(const Camera& camera, const Viewport& viewport, const
 
 void Renderer::drawPlane(const Viewport& viewport, const DisplaySettings& settings)
 {
-    if (plane_.vertexCount() == 0) return;
+    if (plane_.vertexCount() == 0) return;  // no flat view in this scene
     setViewport(viewport);
     // Orthographic view of the plane positions' bounding box with a margin, aspect preserved.
     const Vector2 centre = 0.5 * (planeMin_ + planeMax_);
@@ -143,7 +162,7 @@ void Renderer::drawPlane(const Viewport& viewport, const DisplaySettings& settin
                                             float(centre.y() - halfHeight), float(centre.y() + halfHeight), -1.0f, 1.0f);
     DisplaySettings flatSettings = settings;
     flatSettings.flat = false;
-    drawCorners(plane_, glm::mat4(1.0f), projection, flatSettings, false);
+    drawMesh(plane_, glm::mat4(1.0f), projection, flatSettings, false);
 }
 
 void Renderer::finishToWindow()

@@ -36,7 +36,10 @@ public:
     void upload(const Mesh& mesh, const Scene& scene, const std::vector<Vector3>& fallbackNormals);
 
     // Starts a frame: binds a width × height target and clears it to the background colour.
-    void beginFrame(int width, int height);
+    // Antialiased frames use 4 samples per pixel.
+    void beginFrame(int width, int height, bool antialiased);
+    // True for Mesa's software rasterizers (llvmpipe, softpipe), where every sample costs CPU time.
+    bool softwareRenderer() const { return software_; }
     void drawSurface(const Camera& camera, const Viewport& viewport, const DisplaySettings& settings);
     // The flat view: the scene's plane positions fitted into the viewport, seen from above.
     void drawPlane(const Viewport& viewport, const DisplaySettings& settings);
@@ -49,16 +52,17 @@ public:
 
 private:
     void setViewport(const Viewport& viewport) const;
-    void drawCorners(const VertexArray& corners, const glm::mat4& modelView, const glm::mat4& projection,
-                     const DisplaySettings& settings, bool lit);
+    void drawMesh(const VertexArray& mesh, const glm::mat4& modelView, const glm::mat4& projection,
+                  const DisplaySettings& settings, bool lit);
     void uploadColormap(Colormap map);
 
-    std::unique_ptr<ShaderProgram> surfaceProgram_, lineProgram_, markerProgram_;
+    std::unique_ptr<ShaderProgram> surfaceProgram_, edgeProgram_, lineProgram_, markerProgram_;
     VertexArray surface_{{3, 3, 1, 2}}, plane_{{3, 3, 1, 2}}, markers_{{3, 3}};
     std::vector<std::unique_ptr<VertexArray>> lines_;
     std::vector<float> lineWidths_;
     float markerSize_ = 12.0f;
     bool closed_ = true;
+    bool software_ = false;
     SurfaceColoring coloring_;  // the scene's settings, without its values
     Colormap uploadedColormap_ = Colormap::Sequential;
     Vector2 planeMin_ = Vector2::Zero(), planeMax_ = Vector2::Ones();

@@ -13,7 +13,6 @@ out vec3 vViewPosition;
 out vec3 vNormal;
 out float vScalar;
 out vec2 vTexcoord;
-out vec3 vBarycentric;
 void main()
 {
     vec4 p = uModelView * vec4(aPosition, 1.0);
@@ -21,8 +20,6 @@ void main()
     vNormal = mat3(uModelView) * aNormal;
     vScalar = aScalar;
     vTexcoord = aTexcoord;
-    int corner = gl_VertexID % 3;  // triangles are drawn as separate corners
-    vBarycentric = vec3(corner == 0, corner == 1, corner == 2);
     gl_Position = uProjection * p;
 }
 )";
@@ -32,7 +29,6 @@ in vec3 vViewPosition;
 in vec3 vNormal;
 in float vScalar;
 in vec2 vTexcoord;
-in vec3 vBarycentric;
 uniform int uColoring;  // 0 uniform, 1 scalar through the colormap, 2 checkerboard
 uniform vec3 uColor;
 uniform vec3 uBackColor;
@@ -41,7 +37,6 @@ uniform vec2 uRange;
 uniform int uIsolines;
 uniform float uCheckerSize;
 uniform int uFlat;
-uniform int uWireframe;
 uniform int uLit;
 out vec4 fragColor;
 
@@ -84,14 +79,21 @@ void main()
         float specular = 0.22 * pow(max(dot(n, normalize(key + toEye)), 0.0), 40.0);
         color = color * diffuse + vec3(specular);
     }
-    if (uWireframe == 1) {
-        vec3 width = fwidth(vBarycentric);
-        vec3 inside = smoothstep(vec3(0.0), 1.3 * width, vBarycentric);
-        float edge = 1.0 - min(min(inside.x, inside.y), inside.z);
-        color = mix(color, vec3(0.12, 0.12, 0.14), 0.85 * edge);
-    }
     fragColor = vec4(color, 1.0);
 }
+)";
+
+const char* const edgeVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+uniform mat4 uModelView;
+uniform mat4 uProjection;
+void main() { gl_Position = uProjection * uModelView * vec4(aPosition, 1.0); }
+)";
+
+const char* const edgeFragment = R"(#version 330 core
+uniform vec3 uColor;
+out vec4 fragColor;
+void main() { fragColor = vec4(uColor, 1.0); }
 )";
 
 const char* const lineVertex = R"(#version 330 core

@@ -1,12 +1,16 @@
 #pragma once
-// GLSL 3.30 sources of the viewer's four programs.
+// GLSL 3.30 sources of the viewer's programs.
 
 namespace dec::viewer::shaders {
 
-// The mesh: lighting, flat or smooth normals, colormaps with optional isolines, a checkerboard
-// in texture coordinates, and a wireframe drawn from barycentric coordinates.
+// The mesh: lighting, flat or smooth normals, colormaps with optional isolines and a checkerboard
+// in texture coordinates.
 extern const char* const surfaceVertex;
 extern const char* const surfaceFragment;
+
+// The mesh's edges (wireframe) as one-pixel lines of one colour.
+extern const char* const edgeVertex;
+extern const char* const edgeFragment;
 
 // Line segments widened to screen-space quads of a given pixel width by a geometry shader.
 extern const char* const lineVertex;

@@ -1,5 +1,6 @@
 #pragma once
-// A vertex array object with one interleaved float buffer.
+// A vertex array object with one interleaved float buffer and up to two index lists (e.g. the
+// triangles and the edges of the same vertices).
 
 #include "GL.h"
 
@@ -16,12 +17,18 @@ public:
     VertexArray& operator=(const VertexArray&) = delete;
 
     void upload(const std::vector<float>& interleaved);
+    void uploadIndices(int list, const std::vector<unsigned>& indices);  // list 0 or 1
+
+    // All vertices in order, or the vertices an index list names.
     void draw(GLenum primitive) const;
+    void drawIndexed(int list, GLenum primitive) const;
     int vertexCount() const { return count_; }
 
 private:
     GLuint vao_ = 0;
     GLuint vbo_ = 0;
+    GLuint indexBuffers_[2] = {0, 0};
+    int indexCounts_[2] = {0, 0};
     int floatsPerVertex_ = 0;
     int count_ = 0;
 };

@@ -10,6 +10,8 @@
 #include <dec/viewer/Png.h>
 
 #include <algorithm>
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -56,7 +58,8 @@ struct Viewer::Impl final : WindowInput {
     }
 
     Viewport mainViewport(int w, int h) const { return scene.planePositions.empty() ? Viewport{0, 0, w, h} : Viewport{0, 0, w / 2, h}; }
-    void drawFrame(int width, int height);
+    // Window frames skip multisampling on software renderers, to stay interactive; images never do.
+    void drawFrame(int width, int height, bool forWindow);
     void drawOverlay(int width, int height);
     void drawStatus(Overlay& o, int width, int height, int s);
     void drawLegend(Overlay& o, int width, int s);
@@ -173,13 +176,14 @@ void Viewer::Impl::bindCoreKeys()
 void Viewer::Impl::selectVariant(int index)
 {
     variant = index;
+    lastMessage.clear();  // a message about the previous view would mislead
     owner.attempt("showing " + variants[static_cast<std::size_t>(index)].label,
                   [&] { mode->select(owner, index); });
     sceneDirty = true;
     redraw = true;
 }
 
-void Viewer::Impl::drawFrame(int width, int height)
+void Viewer::Impl::drawFrame(int width, int height, bool forWindow)
 {
     const Viewport main = mainViewport(width, height);
     if (fitPending) {
@@ -190,7 +194,7 @@ void Viewer::Impl::drawFrame(int width, int height)
         renderer->upload(mesh, scene, normals);
         sceneDirty = false;
     }
-    renderer->beginFrame(width, height);
+    renderer->beginFrame(width, height, !(forWindow && renderer->softwareRenderer()));
     renderer->drawSurface(camera, main, display);
     if (!scene.planePositions.empty()) {
         renderer->drawPlane({main.width, 0, width - main.width, height}, display);
@@ -403,7 +407,7 @@ void Viewer::run()
     while (!d.window->shouldClose()) {
         if (d.redraw) {
             d.redraw = false;
-            d.drawFrame(d.window->framebufferWidth(), d.window->framebufferHeight());
+            d.drawFrame(d.window->framebufferWidth(), d.window->framebufferHeight(), true);
             d.renderer->finishToWindow();
             d.window->swapBuffers();
         }
@@ -413,20 +417,28 @@ void Viewer::run()
 
 Image Viewer::render(int width, int height)
 {
-    impl_->drawFrame(width, height);
+    impl_->drawFrame(width, height, false);
     return impl_->renderer->finishToImage();
 }
 
-double Viewer::measureFrameTime(int width, int height, int frames)
+Viewer::FrameTime Viewer::measureFrameTime(int width, int height, int frames)
 {
-    render(width, height);  // warm up: buffers uploaded, shaders compiled by the driver
+    auto cpuNow = [] {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+    };
+    impl_->drawFrame(width, height, true);  // warm up: buffers uploaded, shaders compiled by the driver
+    impl_->renderer->finishOffscreen();
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = cpuNow();
     for (int i = 0; i < frames; ++i) {
-        impl_->drawFrame(width, height);
+        impl_->drawFrame(width, height, true);
         impl_->renderer->finishOffscreen();
     }
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
-    return elapsed.count() / std::max(frames, 1);
+    const double n = std::max(frames, 1);
+    return {elapsed.count() / n, (cpuNow() - cpuStart) / n};
 }
 
 int Viewer::failureStatus() const { return impl_->failure; }

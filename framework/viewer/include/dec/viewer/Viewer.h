@@ -42,8 +42,14 @@ public:
     void run();
     // One frame of width × height pixels, drawn offscreen.
     Image render(int width, int height);
-    // Mean time per frame in milliseconds over `frames` offscreen frames (the GPU finished each).
-    double measureFrameTime(int width, int height, int frames);
+    // Mean time per frame over `frames` frames drawn as for the window (offscreen), each finished
+    // by the GPU: wall-clock
+    // milliseconds, and CPU milliseconds of this process (all threads; what a software renderer costs).
+    struct FrameTime {
+        double wallMs = 0;
+        double cpuMs = 0;
+    };
+    FrameTime measureFrameTime(int width, int height, int frames);
     // 0 when every exercise call succeeded, 3 when one was not implemented, 1 when one failed otherwise.
     int failureStatus() const;
     // The full key and mouse help, as printed on the terminal.
