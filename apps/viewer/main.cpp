@@ -51,8 +51,10 @@ const char* const kUsage =
     "exits; without a display it runs itself under xvfb-run (package xvfb) with Mesa's software OpenGL.\n"
     "--overlay chooses the text drawn on it (default all). --frames N first draws N frames as the window\n"
     "would (without multisampling on software OpenGL) and prints the mean wall-clock and CPU time per\n"
-    "frame. Exit status: 0, 1 on errors, 2 on usage errors, 3 when an exercise the\n"
-    "view needs is not implemented (the picture is still written, with the message in it).\n";
+    "frame.\n"
+    "\n"
+    "Exit status: 0; 1 on errors (a bad OBJ file: the loader's message); 2 on usage errors; 3 when an\n"
+    "exercise the view needs is not implemented (the picture is still written, with the message in it).\n";
 
 std::vector<ViewerChapter> sortedChapters()
 {

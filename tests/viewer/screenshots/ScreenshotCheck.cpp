@@ -2,7 +2,7 @@
 //
 // Runs the viewer offscreen for every chapter mode it lists (`viewer --list-modes`) and checks the
 // pixels of each frame against what the mode's look promises: the mesh covers a plausible share
-// of the frame; plain shading adds no hue; colormaps show many distinct colours; textures show
+// of the frame; plain shading adds no colours; colormaps show many distinct colours; textures show
 // both checker colours; line work changes the plain picture. It also checks a few keys (normal
 // lines, smoothing steps), the status line, and that a bad OBJ gets the loader's message.
 // --student: the student build, where an exercise may be a stub: the viewer must then exit with
@@ -229,7 +229,7 @@ int main(int argc, char** argv)
     }
     // A flat disk whose texture coordinates are its x and y, for the plain viewer's texture view.
     dec::Mesh disk = dec::generate::disk(10);
-    disk.texcoord = dec::VertexData<dec::Vector2>(static_cast<std::size_t>(disk.nVertices()));
+    disk.texcoord = dec::VertexData<dec::Vector2>(static_cast<std::size_t>(disk.nVertices()), dec::Vector2::Zero());
     for (dec::Vertex v : disk.vertices()) disk.texcoord[v] = dec::Vector2(disk.position[v].x(), disk.position[v].y());
     disk.hasTexcoords = true;
     const std::string diskPath = out + "/disk-texcoords.obj";
@@ -294,7 +294,8 @@ int main(int argc, char** argv)
             continue;
         }
         if (!computed) continue;
-        if (m.look == "shaded") check(metrics.hues <= 2, tag + ": plain shading adds no hue (" + std::to_string(metrics.hues) + " hues)");
+        // Grey, plus at most the warm tint of an open surface's back side (each may straddle two bins).
+        if (m.look == "shaded") check(metrics.hues <= 4, tag + ": plain shading adds no colours (" + std::to_string(metrics.hues) + " hues)");
         if (m.look == "colormap") check(metrics.hues >= 24, tag + ": the colormap shows many colours (" + std::to_string(metrics.hues) + " hues)");
         if (m.look == "texture")
             check(metrics.orange > 0.15 && metrics.neutral > 0.15,
