@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -53,8 +54,9 @@ DEC_RUNNER_TASK("selftest.loop", [](TaskContext&) {
 });
 DEC_RUNNER_TASK("selftest.sleep", [](TaskContext&) { std::this_thread::sleep_for(std::chrono::hours(1)); });
 DEC_RUNNER_TASK("selftest.alloc", [](TaskContext&) {
-    std::vector<std::vector<char>> hog;
-    for (;;) hog.emplace_back(64 << 20, 'x');
+    // Reserving address space is enough to hit the limit; touching it would only be slow.
+    std::vector<std::unique_ptr<char[]>> hog;
+    for (;;) hog.emplace_back(new char[std::size_t{64} << 20]);
 });
 DEC_RUNNER_TASK("selftest.exit0", [](TaskContext&) { std::exit(0); });
 DEC_RUNNER_TASK("selftest._exit0", [](TaskContext&) { _exit(0); });
