@@ -90,12 +90,15 @@ template <class T> double maxAbs(const SparseMatrix<T>& A);
 template <class T> T inner(const DenseMatrix<T>& u, const DenseMatrix<T>& v);
 template <class T> double norm(const DenseMatrix<T>& u);
 
-// Coding 10 (ch07): the eigen-residual r = A y − (yᴴ A y) y of a unit vector y.
+// Coding 10 (ch07): the eigen-residual r = A x − (xᴴ A x) x of a unit vector x (an n×1 matrix);
+// r = 0 exactly when x is an eigenvector. Defined for T = double and T = Complex.
 template <class T> DenseMatrix<T> residual(const SparseMatrix<T>& A, const DenseMatrix<T>& x);
 
-// Coding 9, 11, 13 (ch07): the eigenvector of the smallest eigenvalue of A orthogonal to the
-// constant vector, by inverse power iteration started from x (mean removed every step, A
-// prefactored once). Returns a unit vector. Iterates until ‖residual‖ < tolerance.
+// Coding 9, 11, 13 (ch07): for a Hermitian positive semidefinite A that maps the constant vector
+// to a multiple of itself (the conformal energy, a Laplacian), the unit eigenvector of the
+// smallest eigenvalue among those orthogonal to the constant vector, by inverse power iteration
+// started from x (mean removed every step, A factored once). Stops when ‖residual(A, y)‖ ≤
+// tolerance; throws LinearAlgebraError when that has not happened after maxIterations steps.
 template <class T>
 DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, double tolerance = 1e-10,
                            int maxIterations = 1000);

@@ -1,0 +1,18 @@
+#include <dec/LinearAlgebra.h>
+
+namespace dec {
+
+template <class T>
+DenseMatrix<T> residual(const SparseMatrix<T>& A, const DenseMatrix<T>& x)
+{
+    const DenseMatrix<T> Ax = A * x;
+    // Rayleigh quotient xᴴAx / xᴴx: for the unit vectors of the notes the division changes
+    // nothing, and it keeps the residual meaningful for a vector that is not normalized.
+    const T lambda = (x.adjoint() * Ax)(0, 0) / x.squaredNorm();
+    return Ax - lambda * x;
+}
+
+template DenseMatrix<double> residual<double>(const SparseMatrix<double>&, const DenseMatrix<double>&);
+template DenseMatrix<Complex> residual<Complex>(const SparseMatrix<Complex>&, const DenseMatrix<Complex>&);
+
+}  // namespace dec
