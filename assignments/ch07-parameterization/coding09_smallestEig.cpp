@@ -9,9 +9,10 @@ namespace dec {
 // among vectors orthogonal to the constant vector 1.
 //
 // Coding 9: starting from y = x / |x|, repeat "solve A y' = y, then y = y' / |y'|" until
-//   ‖residual(A, y)‖ ≤ tolerance (Coding 10). If that has not happened after maxIterations
-//   steps, throw LinearAlgebraError saying so (with the residual reached): never return a
-//   vector that is not an eigenvector.
+//   ‖residual(A, y)‖ ≤ tolerance · maxAbs(A) (Coding 10; the tolerance is relative to the size
+//   of A's entries). If that has not happened after maxIterations steps, throw
+//   LinearAlgebraError saying so (with the residual reached): never return a vector that is not
+//   an eigenvector.
 // Coding 11: keep ⟨y, 1⟩ = 0 by subtracting the mean of y (y.mean()) after every solve, before
 //   normalizing (and once from the start vector). Without this the iteration runs into the
 //   constant vector, the "eigenvector" of eigenvalue 0.

@@ -43,8 +43,11 @@ template <class T> double shiftFor(const SparseMatrix<T>& A)
 //    rate stays near λ₁/λ₂ (≈ 0.04 on the curved patch and the hemisphere, at any resolution).
 //  - Cost: the shifted matrix is factored once (Coding 13); each step is one backsolve plus one
 //    product with A for the residual.
-//  - Stopping: once ‖A y − (yᴴAy) y‖ ≤ tolerance (rounding keeps it above ~1e-15 ‖A‖); after
-//    maxIterations steps without that, throw rather than return a vector that is no eigenvector.
+//  - Stopping: once ‖A y − (yᴴAy) y‖ ≤ tolerance · maxAbs(A). Relative, because rounding keeps
+//    the residual above ~1e-16 ‖A‖ (a mesh with a sliver triangle has huge cotangents); 1e-12
+//    leaves a wide margin. The residual is about (λ₂ − λ₁) times the error of y, and that gap is
+//    small here, hence no looser default. After maxIterations steps without convergence, throw
+//    rather than return a vector that is no eigenvector.
 template <class T>
 DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, double tolerance, int maxIterations)
 {
@@ -55,18 +58,19 @@ DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, do
     SparseFactor<T> factor;
     factor.build(A + T(shiftFor(A)) * identity<T>(A.rows()));
 
+    const double threshold = tolerance * maxAbs(A);
     DenseMatrix<T> y = x;
     removeMeanAndNormalize(y, "at the start");
     double r = norm(residual(A, y));
-    for (int iteration = 0; iteration < maxIterations && !(r <= tolerance); ++iteration) {
+    for (int iteration = 0; iteration < maxIterations && !(r <= threshold); ++iteration) {
         y = backsolve(factor, y);
         removeMeanAndNormalize(y, "after a solve");
         r = norm(residual(A, y));
     }
-    if (!(r <= tolerance)) {
+    if (!(r <= threshold)) {
         std::ostringstream message;
         message << "smallestEig: no eigenvector after " << maxIterations << " iterations: the residual is " << r
-                << ", the tolerance " << tolerance;
+                << ", the tolerance " << threshold << " (" << tolerance << " times the largest entry)";
         throw LinearAlgebraError(message.str());
     }
     return y;

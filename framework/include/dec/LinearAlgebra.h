@@ -98,9 +98,10 @@ template <class T> DenseMatrix<T> residual(const SparseMatrix<T>& A, const Dense
 // to a multiple of itself (the conformal energy, a Laplacian), the unit eigenvector of the
 // smallest eigenvalue among those orthogonal to the constant vector, by inverse power iteration
 // started from x (mean removed every step, A factored once). Stops when ‖residual(A, y)‖ ≤
-// tolerance; throws LinearAlgebraError when that has not happened after maxIterations steps.
+// tolerance · maxAbs(A) (relative to the size of A's entries, so scaling A changes nothing);
+// throws LinearAlgebraError when that has not happened after maxIterations steps.
 template <class T>
-DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, double tolerance = 1e-10,
+DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, double tolerance = 1e-12,
                            int maxIterations = 1000);
 
 }  // namespace dec
