@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace dec::grader {
@@ -365,6 +366,21 @@ std::string flatteningProblem(const MeshRun& run, const std::vector<Vector2>& uv
     return {};
 }
 
+// True when all points lie on one line (up to rounding): the map has collapsed the surface.
+bool collinear(const std::vector<Vector2>& uv)
+{
+    Vector2 mean = Vector2::Zero();
+    for (const Vector2& t : uv) mean += t / static_cast<double>(uv.size());
+    Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+    for (const Vector2& t : uv) covariance += (t - mean) * (t - mean).transpose();
+    const Eigen::Vector2d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance).eigenvalues();
+    return spread[0] <= 1e-20 * spread[1];
+}
+
+const char* kCollinearWhy =
+    " All texture coordinates lie on one line: both coordinates must come from the complex eigenvector, (Re z, Im z), and a "
+    "real eigenvector (up to a phase) means the energy has no imaginary part: is the area term missing?";
+
 CheckOutcome flatteningSimilarity(const CheckInput& in, const MeshRun& run)
 {
     const Mesh& mesh = *run.mesh;
@@ -383,6 +399,8 @@ CheckOutcome flatteningSimilarity(const CheckInput& in, const MeshRun& run)
     std::string why;
     if (fitSimilarity(xy, mirrored).relativeMaxError() <= in.tolerance)
         why = " The map is the mirror image of the disk: texcoords must be (Re z, Im z), in that order, of the eigenvector z.";
+    else if (collinear(uv))
+        why = kCollinearWhy;
     return CheckOutcome::fail("a flat disk must be flattened to itself up to rotation, uniform scale and translation, but vertex " +
                               std::to_string(fit.worstPoint) + " lands " + num(fit.maxError) + " away from where the best such map puts it (" +
                               num(fit.relativeMaxError()) + " of the map's size; tolerance " + num(in.tolerance) + ")." + why);
@@ -394,25 +412,29 @@ CheckOutcome flatteningOrientation(const CheckInput&, const MeshRun& run)
     const std::vector<Vector2> uv = flattenedTexcoords(run);
     const std::string problem = flatteningProblem(run, uv);
     if (!problem.empty()) return CheckOutcome::fail(problem);
-    int flipped = 0, first = -1;
+    if (collinear(uv)) return CheckOutcome::fail(std::string("every triangle is collapsed to a segment.") + kCollinearWhy);
+    int reversed = 0, collapsed = 0, first = -1;
     for (Face f : mesh.faces()) {
         const HalfEdge h = f.halfedge();
         const Vector2 a = uv[static_cast<std::size_t>(h.vertex().index())];
         const Vector2 b = uv[static_cast<std::size_t>(h.next().vertex().index())];
         const Vector2 c = uv[static_cast<std::size_t>(h.next().next().vertex().index())];
         const double signedArea = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-        if (!(signedArea > 0.0) && flipped++ == 0) first = f.index();
+        if (signedArea > 0.0) continue;
+        if (first < 0) first = f.index();
+        ++(signedArea < 0.0 ? reversed : collapsed);
     }
-    if (flipped == 0) return CheckOutcome::pass("every triangle keeps its orientation");
+    if (first < 0) return CheckOutcome::pass("every triangle keeps its orientation");
     const HalfEdge h = mesh.face(first).halfedge();
     const std::string corners = std::to_string(h.vertex().index()) + ", " + std::to_string(h.next().vertex().index()) + ", " +
                                 std::to_string(h.next().next().vertex().index());
     std::string why;
-    if (flipped == mesh.nFaces())
-        why = " Every triangle is mirrored: the map reverses orientation (texcoords (Im z, Re z), or the area term with the wrong sign, "
-              "which makes the anti-conformal z̄ the minimizer).";
-    return CheckOutcome::fail(std::to_string(flipped) + " of " + std::to_string(mesh.nFaces()) + " triangles are flipped or collapsed; the first is face " +
-                              std::to_string(first) + " (vertices " + corners + "). A conformal map keeps every triangle counter-clockwise." + why);
+    if (reversed == mesh.nFaces())
+        why = " Every triangle is mirrored: the map reverses orientation. Texcoords (Im z, Re z) do that, and so does an energy "
+              "whose area term is missing or has the wrong sign (then the anti-conformal z̄ is as good or better than z).";
+    return CheckOutcome::fail(std::to_string(reversed) + " of " + std::to_string(mesh.nFaces()) + " triangles are flipped and " +
+                              std::to_string(collapsed) + " collapsed; the first is face " + std::to_string(first) + " (vertices " + corners +
+                              "). A conformal map keeps every triangle counter-clockwise." + why);
 }
 
 CheckOutcome flatteningDistortion(const CheckInput& in, const MeshRun& run)

@@ -24,7 +24,8 @@ namespace dec::grader::ch07 {
 //   known_real / known_complex   40×40, Q diag(λ) Qᴴ with Q unitary, Q e₀ the unit constant
 //                     vector: λ₀ = 0, λ₁ = 0.5, the rest in [0.8, 6]
 //   near_degenerate   40×40 complex like known_complex with λ₁ = 1, λ₂ = 1 + 1e-6: the inverse
-//                     power method cannot separate them in a few steps
+//                     power method cannot separate them in a few steps. Here the constants have
+//                     eigenvalue 5, so skipping the mean removal does not make it converge either.
 inline bool isComplexMatrix(const std::string& kind)
 {
     if (kind == "graph_laplacian" || kind == "known_real") return false;
@@ -64,7 +65,7 @@ inline SparseMatrix<Complex> randomHermitian(const Mesh& mesh, std::uint64_t see
 }
 
 struct KnownSpectrum {
-    std::vector<double> eigenvalues;  // ascending; eigenvalues[0] = 0 belongs to the constants
+    std::vector<double> eigenvalues;  // of the columns of Q; [0] belongs to the constants, the rest ascend
     DenseMatrix<Complex> Q;           // column k: the unit eigenvector of eigenvalues[k]
 };
 
@@ -75,9 +76,9 @@ inline KnownSpectrum knownSpectrum(const std::string& kind, std::uint64_t seed)
     const bool complex = isComplexMatrix(kind);
     Random random(seed ^ 0x51C3A9F1ull);
     KnownSpectrum s;
-    s.eigenvalues = {0.0, kind == "near_degenerate" ? 1.0 : 0.5};
+    s.eigenvalues = {kind == "near_degenerate" ? 5.0 : 0.0, kind == "near_degenerate" ? 1.0 : 0.5};
     if (kind == "near_degenerate") s.eigenvalues.push_back(1.0 + 1e-6);
-    while (static_cast<int>(s.eigenvalues.size()) < n) s.eigenvalues.push_back(random.uniform(0.8, 6.0) + (kind == "near_degenerate" ? 1.0 : 0.0));
+    while (static_cast<int>(s.eigenvalues.size()) < n) s.eigenvalues.push_back(random.uniform(0.8, 6.0) + (kind == "near_degenerate" ? 1.5 : 0.0));
     std::sort(s.eigenvalues.begin() + 2, s.eigenvalues.end());
     // Q = H₁ H₂: H₂ = I − 2wwᴴ with w ⟂ e₀ mixes the other directions (complex for complex
     // kinds), H₁ is the real reflection taking e₀ to the unit constant vector.
