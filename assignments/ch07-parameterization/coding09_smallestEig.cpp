@@ -33,6 +33,7 @@ DenseMatrix<T> smallestEig([[maybe_unused]] const SparseMatrix<T>& A, [[maybe_un
 }
 
 template DenseMatrix<double> smallestEig<double>(const SparseMatrix<double>&, const DenseMatrix<double>&, double, int);
-template DenseMatrix<Complex> smallestEig<Complex>(const SparseMatrix<Complex>&, const DenseMatrix<Complex>&, double, int);
+template DenseMatrix<Complex> smallestEig<Complex>(const SparseMatrix<Complex>&, const DenseMatrix<Complex>&, double,
+                                                   int);
 
 }  // namespace dec

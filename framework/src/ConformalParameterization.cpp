@@ -15,7 +15,8 @@ std::string diskTopologyProblem(const Mesh& mesh)
         return "the mesh has " + std::to_string(components) +
                " connected components; conformal flattening needs one topological disk";
     if (mesh.isClosed())
-        return "the mesh is closed (no boundary loop); conformal flattening needs a topological disk: cut it open first";
+        return "the mesh is closed (no boundary loop); conformal flattening needs a topological disk: cut it open "
+               "first";
     if (mesh.nBoundaryLoops() > 1)
         return "the mesh has " + std::to_string(mesh.nBoundaryLoops()) +
                " boundary loops; conformal flattening needs a topological disk (exactly one boundary loop)";

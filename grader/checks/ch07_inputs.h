@@ -78,7 +78,8 @@ inline KnownSpectrum knownSpectrum(const std::string& kind, std::uint64_t seed)
     KnownSpectrum s;
     s.eigenvalues = {kind == "near_degenerate" ? 5.0 : 0.0, kind == "near_degenerate" ? 1.0 : 0.5};
     if (kind == "near_degenerate") s.eigenvalues.push_back(1.0 + 1e-6);
-    while (static_cast<int>(s.eigenvalues.size()) < n) s.eigenvalues.push_back(random.uniform(0.8, 6.0) + (kind == "near_degenerate" ? 1.5 : 0.0));
+    while (static_cast<int>(s.eigenvalues.size()) < n)
+        s.eigenvalues.push_back(random.uniform(0.8, 6.0) + (kind == "near_degenerate" ? 1.5 : 0.0));
     std::sort(s.eigenvalues.begin() + 2, s.eigenvalues.end());
     // Q = H₁ H₂: H₂ = I − 2wwᴴ with w ⟂ e₀ mixes the other directions (complex for complex
     // kinds), H₁ is the real reflection taking e₀ to the unit constant vector.
@@ -95,12 +96,22 @@ inline KnownSpectrum knownSpectrum(const std::string& kind, std::uint64_t seed)
     return s;
 }
 
-template <class T> SparseMatrix<T> castMatrix(const SparseMatrix<Complex>& A);
-template <> inline SparseMatrix<Complex> castMatrix<Complex>(const SparseMatrix<Complex>& A) { return A; }
-template <> inline SparseMatrix<double> castMatrix<double>(const SparseMatrix<Complex>& A) { return A.real(); }
+template <class T>
+SparseMatrix<T> castMatrix(const SparseMatrix<Complex>& A);
+template <>
+inline SparseMatrix<Complex> castMatrix<Complex>(const SparseMatrix<Complex>& A)
+{
+    return A;
+}
+template <>
+inline SparseMatrix<double> castMatrix<double>(const SparseMatrix<Complex>& A)
+{
+    return A.real();
+}
 
 // The matrix of a test, as T (double for the real kinds, Complex for the complex ones).
-template <class T> SparseMatrix<T> testMatrix(const Mesh& mesh, const std::string& kind, std::uint64_t seed)
+template <class T>
+SparseMatrix<T> testMatrix(const Mesh& mesh, const std::string& kind, std::uint64_t seed)
 {
     if (isComplexMatrix(kind) != std::is_same<T, Complex>::value)
         throw std::invalid_argument("matrix '" + kind + "' requested with the wrong scalar type");
@@ -118,15 +129,18 @@ template <class T> SparseMatrix<T> testMatrix(const Mesh& mesh, const std::strin
 
 // A start vector (or test vector) of n entries from the seed, not normalized. `stream` picks one
 // of several independent vectors.
-template <class T> DenseMatrix<T> seededVector(long n, std::uint64_t seed, int stream);
-template <> inline DenseMatrix<double> seededVector<double>(long n, std::uint64_t seed, int stream)
+template <class T>
+DenseMatrix<T> seededVector(long n, std::uint64_t seed, int stream);
+template <>
+inline DenseMatrix<double> seededVector<double>(long n, std::uint64_t seed, int stream)
 {
     Random random(seed + 0x9E37ull * static_cast<std::uint64_t>(stream + 1));
     DenseMatrix<double> x(n, 1);
     for (long i = 0; i < n; ++i) x(i, 0) = random.uniform(-1, 1);
     return x;
 }
-template <> inline DenseMatrix<Complex> seededVector<Complex>(long n, std::uint64_t seed, int stream)
+template <>
+inline DenseMatrix<Complex> seededVector<Complex>(long n, std::uint64_t seed, int stream)
 {
     Random random(seed + 0x9E37ull * static_cast<std::uint64_t>(stream + 1));
     DenseMatrix<Complex> x(n, 1);
@@ -136,7 +150,8 @@ template <> inline DenseMatrix<Complex> seededVector<Complex>(long n, std::uint6
 
 // The test vectors of the residual test: seeded unit vectors, then the unit constant vector
 // (an exact eigenvector of every test matrix).
-template <class T> std::vector<DenseMatrix<T>> residualVectors(long n, std::uint64_t seed)
+template <class T>
+std::vector<DenseMatrix<T>> residualVectors(long n, std::uint64_t seed)
 {
     std::vector<DenseMatrix<T>> xs;
     for (int stream = 0; stream < 2; ++stream) {

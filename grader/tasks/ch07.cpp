@@ -22,7 +22,8 @@ void conformalEnergy(TaskContext& t, const std::string& name)
 }
 
 // Coding 10: residual(A, x) for each test vector x of the matrix params.matrix.
-template <class T> void residuals(TaskContext& t, const std::string& kind)
+template <class T>
+void residuals(TaskContext& t, const std::string& kind)
 {
     const SparseMatrix<T> A = ch07::testMatrix<T>(t.mesh, kind, t.seed);
     const std::vector<DenseMatrix<T>> xs = ch07::residualVectors<T>(A.rows(), t.seed);
@@ -31,7 +32,8 @@ template <class T> void residuals(TaskContext& t, const std::string& kind)
 
 // Coding 9/11/13: smallestEig from a seeded start, with the number of factorizations it did.
 // With params.expect_failure the task records whether it gave up (threw) instead.
-template <class T> void smallestEigenvector(TaskContext& t, const std::string& kind)
+template <class T>
+void smallestEigenvector(TaskContext& t, const std::string& kind)
 {
     const SparseMatrix<T> A = ch07::testMatrix<T>(t.mesh, kind, t.seed);
     const DenseMatrix<T> start = ch07::seededVector<T>(A.rows(), t.seed, 0);
@@ -59,14 +61,18 @@ DEC_OPERATOR("E_C", conformalEnergy);
 
 DEC_RUNNER_TASK("ch07.residual", [](TaskContext& t) {
     const std::string kind = t.params.at("matrix").get<std::string>();
-    if (ch07::isComplexMatrix(kind)) residuals<Complex>(t, kind);
-    else residuals<double>(t, kind);
+    if (ch07::isComplexMatrix(kind))
+        residuals<Complex>(t, kind);
+    else
+        residuals<double>(t, kind);
 });
 
 DEC_RUNNER_TASK("ch07.smallest_eig", [](TaskContext& t) {
     const std::string kind = t.params.at("matrix").get<std::string>();
-    if (ch07::isComplexMatrix(kind)) smallestEigenvector<Complex>(t, kind);
-    else smallestEigenvector<double>(t, kind);
+    if (ch07::isComplexMatrix(kind))
+        smallestEigenvector<Complex>(t, kind);
+    else
+        smallestEigenvector<double>(t, kind);
 });
 
 // Coding 12 (and 13 through it): the flattening's texcoords as an n×2 matrix, whether

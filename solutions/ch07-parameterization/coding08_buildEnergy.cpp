@@ -23,7 +23,8 @@ void ConformalParameterization::buildEnergy(SparseMatrix<Complex>& E) const
         entries.emplace_back(i, j, Complex(-w, 0.0));
         entries.emplace_back(j, i, Complex(-w, 0.0));
     }
-    for (int i = 0; i < mesh.nVertices(); ++i) entries.emplace_back(i, i, Complex(diagonal[static_cast<std::size_t>(i)], 0.0));
+    for (int i = 0; i < mesh.nVertices(); ++i)
+        entries.emplace_back(i, i, Complex(diagonal[static_cast<std::size_t>(i)], 0.0));
 
     // Minus the signed area −(ı/4) Σ (z̄_a z_b − z̄_b z_a) over counter-clockwise boundary edges a→b.
     // A boundary-face halfedge runs clockwise, from b (its tail) to a (its tip).

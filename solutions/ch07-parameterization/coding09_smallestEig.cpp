@@ -9,18 +9,21 @@ namespace dec {
 namespace {
 
 // Projects y onto the complement of the constant vector and scales it to unit length.
-template <class T> void removeMeanAndNormalize(DenseMatrix<T>& y, const char* when)
+template <class T>
+void removeMeanAndNormalize(DenseMatrix<T>& y, const char* when)
 {
     y.array() -= y.mean();
     const double length = y.norm();
     if (!(length > 0.0) || !std::isfinite(length))
-        throw LinearAlgebraError(std::string("smallestEig: the iterate became ") + (length > 0.0 ? "non-finite" : "zero") +
-                                 " " + when + " (a constant or non-finite start vector, or a singular matrix?)");
+        throw LinearAlgebraError(std::string("smallestEig: the iterate became ") +
+                                 (length > 0.0 ? "non-finite" : "zero") + " " + when +
+                                 " (a constant or non-finite start vector, or a singular matrix?)");
     y /= length;
 }
 
 // A tiny multiple of the mean diagonal entry, the size of A's eigenvalues.
-template <class T> double shiftFor(const SparseMatrix<T>& A)
+template <class T>
+double shiftFor(const SparseMatrix<T>& A)
 {
     double trace = 0.0;
     for (int k = 0; k < A.outerSize(); ++k) trace += std::abs(A.coeff(k, k));
@@ -77,6 +80,7 @@ DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, do
 }
 
 template DenseMatrix<double> smallestEig<double>(const SparseMatrix<double>&, const DenseMatrix<double>&, double, int);
-template DenseMatrix<Complex> smallestEig<Complex>(const SparseMatrix<Complex>&, const DenseMatrix<Complex>&, double, int);
+template DenseMatrix<Complex> smallestEig<Complex>(const SparseMatrix<Complex>&, const DenseMatrix<Complex>&, double,
+                                                   int);
 
 }  // namespace dec

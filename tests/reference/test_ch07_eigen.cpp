@@ -11,7 +11,11 @@ using namespace dec;
 
 namespace {
 
-template <class T> SparseMatrix<T> sparseFrom(const DenseMatrix<T>& A) { return A.sparseView(); }
+template <class T>
+SparseMatrix<T> sparseFrom(const DenseMatrix<T>& A)
+{
+    return A.sparseView();
+}
 
 // Laplacian of the path graph 0 − 1 − ... − (n−1): eigenvalues 2 − 2 cos(kπ/n) with
 // eigenvectors cos(kπ (j + ½) / n), k = 0 .. n−1 (k = 0: the constants).
@@ -154,7 +158,8 @@ TEST_CASE("smallestEig on complex Hermitian matrices of known spectrum, from any
 
     // The constants need not have eigenvalue 0: the search is over 1⊥ whatever they have.
     const SparseMatrix<Complex> B = hermitianWithSpectrum({0.3, 1.0, 4.0, 5.0}, Q);
-    const DenseMatrix<Complex> yb = smallestEig<Complex>(B, DenseMatrix<Complex>(Q.col(3) + Q.col(1) * 0.1), 1e-12, 1000);
+    const DenseMatrix<Complex> yb =
+        smallestEig<Complex>(B, DenseMatrix<Complex>(Q.col(3) + Q.col(1) * 0.1), 1e-12, 1000);
     CHECK(test::alignment<Complex>(yb, DenseMatrix<Complex>(Q.col(1))) >= 1.0 - 1e-10);
 }
 
@@ -166,7 +171,8 @@ TEST_CASE("smallestEig gives up with an error instead of a wrong vector", "[ch07
     const DenseMatrix<Complex> start = Q.col(1) + Q.col(2);
     CHECK_THROWS_AS(smallestEig<Complex>(A, start, 1e-12, 3), LinearAlgebraError);
     // A constant start has nothing left after the mean is removed.
-    CHECK_THROWS_AS(smallestEig<double>(pathLaplacian(6), DenseMatrix<double>::Ones(6, 1), 1e-10, 100), LinearAlgebraError);
+    CHECK_THROWS_AS(smallestEig<double>(pathLaplacian(6), DenseMatrix<double>::Ones(6, 1), 1e-10, 100),
+                    LinearAlgebraError);
 }
 
 TEST_CASE("smallestEig factors its matrix exactly once, for real and complex matrices", "[ch07][smallestEig]")

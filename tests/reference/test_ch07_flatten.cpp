@@ -49,7 +49,8 @@ TEST_CASE("a flat disk is flattened to itself up to a similarity", "[ch07][flatt
     for (Mesh mesh : {generate::disk(8), test::warpedFlatDisk(7)}) {
         ConformalParameterization(mesh).update();
         const SimilarityFit fit = fitSimilarity(test::planarPoints(mesh), texcoords(mesh));
-        INFO("similarity fit: max error " << fit.maxError << " at vertex " << fit.worstPoint << ", scale " << std::abs(fit.a));
+        INFO("similarity fit: max error " << fit.maxError << " at vertex " << fit.worstPoint << ", scale "
+                                          << std::abs(fit.a));
         CHECK(fit.relativeMaxError() <= 1e-8);
         CHECK(std::abs(fit.a) > 0.0);
     }
@@ -106,7 +107,8 @@ TEST_CASE("curved disks: no flipped triangle, distortion near 1 and falling unde
         const DistortionSummary coarse = flattenAndMeasure(c.coarse);
         const DistortionSummary fine = flattenAndMeasure(c.fine);
         std::cout << "  " << c.name << ": mean quasi-conformal distortion " << coarse.meanDistortion << " (10 rings), "
-                  << fine.meanDistortion << " (20 rings); max " << coarse.maxDistortion << ", " << fine.maxDistortion << '\n';
+                  << fine.meanDistortion << " (20 rings); max " << coarse.maxDistortion << ", " << fine.maxDistortion
+                  << '\n';
         CHECK(coarse.flippedFaces == 0);
         CHECK(fine.flippedFaces == 0);
         CHECK(coarse.meanDistortion >= 1.0);

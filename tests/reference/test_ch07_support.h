@@ -93,7 +93,8 @@ inline Mesh annulus(int around = 24)
 inline Mesh warpedFlatDisk(int rings)
 {
     Mesh m = generate::disk(rings);
-    for (Vector3& p : m.position) p = Vector3(1.6 * p.x() + 0.3 * p.y() * p.y(), 0.8 * p.y() + 0.2 * p.x() * p.y(), 0.0);
+    for (Vector3& p : m.position)
+        p = Vector3(1.6 * p.x() + 0.3 * p.y() * p.y(), 0.8 * p.y() + 0.2 * p.x() * p.y(), 0.0);
     return m;
 }
 
@@ -112,7 +113,8 @@ inline Eigen::SelfAdjointEigenSolver<DenseMatrix<Complex>> denseEigen(const Spar
 }
 
 // |⟨u, v⟩| / (|u| |v|): 1 when u and v span the same complex line.
-template <class T> double alignment(const DenseMatrix<T>& u, const DenseMatrix<T>& v)
+template <class T>
+double alignment(const DenseMatrix<T>& u, const DenseMatrix<T>& v)
 {
     return std::abs((u.adjoint() * v)(0, 0)) / (u.norm() * v.norm());
 }

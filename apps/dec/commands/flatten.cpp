@@ -19,6 +19,7 @@ int run(const std::vector<std::string>& argv)
     args.requirePositionalCount(1, 1);
     const std::string input = args.positional(0, "the input mesh");
     if (args.has("-o") && args.has("--output")) throw dec::cli::UsageError("give -o or --output, not both");
+    if (!args.has("-o") && !args.has("--output")) throw dec::cli::UsageError("name the output file with -o OUT.obj");
     const std::string output = args.has("-o") ? args.value("-o") : args.value("--output");
 
     dec::Mesh mesh = dec::cli::loadMeshVerbose(input, args.flag("--triangulate"));
