@@ -8,7 +8,8 @@ namespace dec {
 // x is the starting vector (n×1). Return the unit eigenvector of the smallest eigenvalue of A
 // among vectors orthogonal to the constant vector 1.
 //
-// Coding 9: starting from y = x / |x|, repeat "solve A y' = y, then y = y' / |y'|" until
+// Coding 9: starting from y = x / |x|, repeat "solve A y' = y, then y = y' / |y'|" (A is singular:
+//   solve with A + εI, see Coding 13) until
 //   ‖residual(A, y)‖ ≤ tolerance · maxAbs(A) (Coding 10; the tolerance is relative to the size
 //   of A's entries). If that has not happened after maxIterations steps, throw
 //   LinearAlgebraError saying so (with the residual reached): never return a vector that is not
