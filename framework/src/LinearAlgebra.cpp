@@ -45,6 +45,13 @@ template <class T> std::atomic<long>& factorizationCounter()
     return count;
 }
 
+// Per kind: index 0 Cholesky, 1 LU.
+template <class T> std::atomic<long>& factorizationCounter(int kind)
+{
+    static std::atomic<long> count[2] = {{0}, {0}};
+    return count[kind];
+}
+
 void requireSquare(long rows, long cols, const char* what)
 {
     if (rows != cols)
@@ -91,6 +98,7 @@ void SparseFactor<T>::build(const SparseMatrix<T>& A, Kind kind, CholeskyBackend
     impl->kind = kind;
     impl->n = A.rows();
     ++factorizationCounter<T>();
+    ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
     if (kind == Kind::LU) {
         impl->lu.compute(A);
         if (impl->lu.info() != Eigen::Success)
@@ -120,6 +128,10 @@ template <class T> long SparseFactor<T>::size() const { return impl_ ? impl_->n 
 template <class T> typename SparseFactor<T>::Kind SparseFactor<T>::kind() const { return impl_ ? impl_->kind : Kind::Cholesky; }
 template <class T> CholeskyBackend SparseFactor<T>::backend() const { return impl_ ? impl_->backend : CholeskyBackend::EigenLDLT; }
 template <class T> long SparseFactor<T>::factorizationCount() { return factorizationCounter<T>().load(); }
+template <class T> long SparseFactor<T>::factorizationCount(Kind kind)
+{
+    return factorizationCounter<T>(kind == Kind::LU ? 1 : 0).load();
+}
 
 template <class T>
 DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const

@@ -122,7 +122,8 @@ public:
     // Coding 3 (ch06): barycentric dual area, one third of the areas of the incident real faces.
     double dualArea() const;
 
-    // Coding 20 (ch08): angle defect 2π − Σ (tip angles at this vertex) of an interior vertex.
+    // Coding 20 (ch08): angle defect 2π − Σ (tip angles at this vertex) of an interior vertex;
+    // π − Σ at a boundary vertex, so that the sum over all vertices is 2πχ.
     double totalGaussCurvature() const;
 
     bool operator==(const Vertex& o) const { return index_ == o.index_ && mesh_ == o.mesh_; }

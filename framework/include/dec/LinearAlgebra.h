@@ -65,8 +65,9 @@ public:
 
     DenseMatrix<T> solve(const RightHandSide<T>& b) const;
 
-    // Number of factorizations performed by all SparseFactor<T> objects so far.
+    // Number of factorizations performed by all SparseFactor<T> objects so far, and of one kind.
     static long factorizationCount();
+    static long factorizationCount(Kind kind);
 
 private:
     struct Impl;
