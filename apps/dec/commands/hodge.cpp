@@ -88,7 +88,8 @@ DenseVector<double> fieldFromSpec(const std::string& spec, const dec::Mesh& mesh
     return readField(spec, mesh);
 }
 
-double starNorm(const dec::HodgeDecomposition& h, const DenseVector<double>& a) { return std::sqrt(a.dot(h.star1 * a)); }
+// a^T star1 a: the squared norm where star1 is positive (it may not be on obtuse meshes).
+double energy(const dec::HodgeDecomposition& h, const DenseVector<double>& a) { return a.dot(h.star1 * a); }
 
 int run(const std::vector<std::string>& argv)
 {
@@ -115,14 +116,14 @@ int run(const std::vector<std::string>& argv)
     }
     if (!file) throw std::runtime_error(out + ": write failed");
 
-    const double scale = std::max(starNorm(hodge, omega), 1e-300);
+    const double scale = std::max(std::abs(energy(hodge, omega)), 1e-300);
     std::cout << std::setprecision(6) << "wrote " << out << " (" << mesh.nEdges() << " edges)\n"
-              << "star1 norms: omega " << starNorm(hodge, omega) << ", exact " << starNorm(hodge, exact) << ", coexact "
-              << starNorm(hodge, coexact) << ", harmonic " << starNorm(hodge, gamma) << '\n'
+              << "energies a^T star1 a: omega " << energy(hodge, omega) << ", exact " << energy(hodge, exact)
+              << ", coexact " << energy(hodge, coexact) << ", harmonic " << energy(hodge, gamma) << '\n'
               << "reconstruction max |omega - parts| = " << (omega - exact - coexact - gamma).cwiseAbs().maxCoeff() << '\n'
-              << "relative star1 inner products: <exact,coexact> " << exact.dot(hodge.star1 * coexact) / (scale * scale)
-              << ", <exact,harmonic> " << exact.dot(hodge.star1 * gamma) / (scale * scale) << ", <coexact,harmonic> "
-              << coexact.dot(hodge.star1 * gamma) / (scale * scale) << '\n';
+              << "star1 inner products / omega's energy: <exact,coexact> " << exact.dot(hodge.star1 * coexact) / scale
+              << ", <exact,harmonic> " << exact.dot(hodge.star1 * gamma) / scale << ", <coexact,harmonic> "
+              << coexact.dot(hodge.star1 * gamma) / scale << '\n';
     return 0;
 }
 
@@ -132,7 +133,7 @@ DEC_COMMAND("hodge", "Helmholtz-Hodge decomposition of a 1-form into exact, coex
             "usage: dec hodge MESH [--field SPEC|FILE] -o OUT.csv [--reference]\n"
             "Decomposes a primal 1-form omega = d alpha + delta beta + gamma (Coding 16) and writes one CSV\n"
             "row per edge: edge,tail,tip,omega,exact,coexact,harmonic (values integrated along the edge,\n"
-            "from tail to tip). Prints the star1 norms of the parts and their inner products.\n"
+            "from tail to tip). Prints the parts' energies a^T star1 a and their star1 inner products.\n"
             "--field chooses omega:\n"
             "  test (default)        a gradient plus a codifferential plus a rotation about z: all three\n"
             "                        parts on a torus (the harmonic part vanishes on a sphere)\n"
