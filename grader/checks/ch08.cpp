@@ -846,7 +846,13 @@ CheckOutcome connectionCells(const CheckInput& in, const MeshRun& run)
     const DenseVector<double> phi = anglesOf(run);
     const VertexData<int> k = ch08::randomSingularities(m, in.seed);
     const DenseVector<double> cells = applyD0Transpose(m, phi);
-    for (Vertex v : m.vertices()) {
+    // Singular vertices first: a wrong sign shows there, not at whichever vertex absorbed the rest.
+    std::vector<Vertex> order;
+    for (Vertex v : m.vertices())
+        if (k[v] != 0) order.push_back(v);
+    for (Vertex v : m.vertices())
+        if (k[v] == 0) order.push_back(v);
+    for (Vertex v : order) {
         const double want = -angleDefect(v) + 2.0 * PI * k[v];
         if (std::abs(cells[v.index()] - want) > in.tolerance) {
             std::string extra;

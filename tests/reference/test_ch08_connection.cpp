@@ -121,6 +121,8 @@ TEST_CASE("Gauss-Bonnet: total curvature is 2 pi chi", "[ch08][connection]")
     CHECK(totalCurvature(test::holedPlate(3)) == Approx(-8.0 * PI).epsilon(1e-12));
     CHECK(totalCurvature(generate::hemisphere(4)) == Approx(2.0 * PI).epsilon(1e-12));
     CHECK(totalCurvature(generate::noisySphere(3, 0.1, 7)) == Approx(4.0 * PI).epsilon(1e-12));
+    CHECK(totalCurvature(generate::genusSurface(3, 1)) == Approx(-8.0 * PI).epsilon(1e-12));
+    CHECK(totalCurvature(generate::diskWithHoles(3, 3)) == Approx(2.0 * PI * -2).epsilon(1e-12));
 }
 
 TEST_CASE("period matrix: integrals of the harmonic dual forms along the generators, invertible", "[ch08][connection]")
@@ -186,7 +188,7 @@ TEST_CASE("trivial connection on a torus without singularities and with a +-1 pa
 
 TEST_CASE("trivial connection on genus 2 and 3 with random singularities", "[ch08][connection]")
 {
-    for (const Mesh& m : {test::holedPlate(2, 3), test::holedPlate(3, 2)}) {
+    for (const Mesh& m : {test::holedPlate(2, 3), test::holedPlate(3, 2), generate::genusSurface(2, 1)}) {
         const Connection c(m);
         for (unsigned seed : {1u, 2u}) checkConnection(m, c, randomSingularities(m, seed, 2));
     }

@@ -83,6 +83,7 @@ TEST_CASE("harmonic bases of genus 2 and 3 surfaces", "[ch08][harmonic]")
 {
     checkHarmonicBases(test::holedPlate(2, 2), 2);
     checkHarmonicBases(test::holedPlate(3), 3);
+    checkHarmonicBases(generate::genusSurface(2, 1), 2);
 }
 
 TEST_CASE("harmonic bases reuse a factored Laplacian", "[ch08][harmonic]")

@@ -85,6 +85,12 @@ TEST_CASE("Hodge decomposition on a genus-2 surface", "[ch08][hodge]")
     checkDecomposition(test::holedPlate(2, 2), true);
 }
 
+TEST_CASE("Hodge decomposition on a smooth genus-3 surface and a region with three holes", "[ch08][hodge]")
+{
+    checkDecomposition(generate::genusSurface(3, 1), true);
+    checkDecomposition(generate::diskWithHoles(3, 3), true);  // harmonic space of dimension 2g + b - 1 = 3
+}
+
 TEST_CASE("Hodge decomposition on a sphere has no harmonic part", "[ch08][hodge]")
 {
     checkDecomposition(generate::icosphere(4), false);

@@ -104,6 +104,8 @@ TEST_CASE("tree-cotree on genus 2 and 3", "[ch08][treecotree]")
 {
     checkTreeCotree(test::holedPlate(2), 2);
     checkTreeCotree(test::holedPlate(3, 2), 3);
+    checkTreeCotree(generate::genusSurface(2, 1), 2);
+    checkTreeCotree(generate::genusSurface(3, 0), 3);
 }
 
 TEST_CASE("tree-cotree can be rebuilt: generators are replaced, not appended", "[ch08][treecotree]")
