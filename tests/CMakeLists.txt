@@ -2,6 +2,7 @@
 #   tests/framework  the framework alone (mesh, I/O, linear algebra, generators)
 #   tests/reference  the reference solutions (needs solutions/)
 #   tests/grader     the grader engine and sandbox
+#   tests/viewer     the viewer core (when the viewer is built)
 include(Catch)
 add_library(dec_test_main OBJECT main.cpp)
 target_link_libraries(dec_test_main PUBLIC Catch2::Catch2)
@@ -19,11 +20,19 @@ function(dec_add_test_suite name folder)
 endfunction()
 
 dec_add_test_suite(test_framework framework)
+if(TARGET test_framework AND TARGET dec)
+  add_dependencies(test_framework dec)  # test_cli_info runs bin/dec
+endif()
 if(DEC_HAVE_SOLUTIONS)
   dec_add_test_suite(test_reference reference)
   if(TARGET test_reference)
     dec_link_exercises(test_reference reference)
   endif()
+endif()
+# tests/viewer: the viewer core without a GL context; viewer/screenshots: rendered frames (Xvfb).
+if(TARGET dec_viewer)
+  dec_add_test_suite(test_viewer viewer dec_viewer)
+  add_subdirectory(viewer/screenshots)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
