@@ -147,7 +147,8 @@ void transportFromRoot(const Mesh& mesh, const DenseVector<double>& angles, Face
 
 }  // namespace
 
-FaceData<double> connectionToFaceAngles(const Mesh& mesh, const DenseVector<double>& angles, Face root, double rootAngle)
+FaceData<double> connectionToFaceAngles(const Mesh& mesh, const DenseVector<double>& angles, Face root,
+                                        double rootAngle)
 {
     FaceData<double> theta;
     std::vector<char> reached;
@@ -155,7 +156,8 @@ FaceData<double> connectionToFaceAngles(const Mesh& mesh, const DenseVector<doub
     return theta;
 }
 
-FaceData<Vector3> connectionToFaceVectors(const Mesh& mesh, const DenseVector<double>& angles, Face root, double rootAngle)
+FaceData<Vector3> connectionToFaceVectors(const Mesh& mesh, const DenseVector<double>& angles, Face root,
+                                          double rootAngle)
 {
     FaceData<double> theta;
     std::vector<char> reached;

@@ -53,8 +53,8 @@ DenseVector<double> vectorOf(const RunnerData& data, const std::string& name, lo
 {
     const DenseMatrix<double>& m = data.dense(name);
     if (m.cols() != 1 || m.rows() != size)
-        throw RunnerDataError("'" + name + "' is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + ", expected one value per " +
-                              element + " (" + std::to_string(size) + ")");
+        throw RunnerDataError("'" + name + "' is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) +
+                              ", expected one value per " + element + " (" + std::to_string(size) + ")");
     return m.col(0);
 }
 
@@ -91,7 +91,8 @@ Loops loopsOf(const RunnerData& data, const Mesh& mesh)
         for (int k = 0; k < lengths[i]; ++k) {
             const int h = halfedges[at++];
             if (h < 0 || h >= mesh.nHalfEdges()) {
-                result.problem = "generator " + std::to_string(i) + " names halfedge " + std::to_string(h) + ", which does not exist";
+                result.problem = "generator " + std::to_string(i) + " names halfedge " + std::to_string(h) +
+                                 ", which does not exist";
                 return result;
             }
             loop.push_back(mesh.halfedge(h));
@@ -169,7 +170,10 @@ DenseVector<double> applyD0Transpose(const Mesh& m, const DenseVector<double>& w
     return out;
 }
 // The codifferential's numerator d0^T star1 w (zero exactly when w is co-closed).
-DenseVector<double> coclosedness(const Mesh& m, const DenseVector<double>& w) { return applyD0Transpose(m, star1Diagonal(m).cwiseProduct(w)); }
+DenseVector<double> coclosedness(const Mesh& m, const DenseVector<double>& w)
+{
+    return applyD0Transpose(m, star1Diagonal(m).cwiseProduct(w));
+}
 
 // Scales for residuals: the largest sum of |terms| that d0^T star1 w (per vertex) or d1 w (per face)
 // adds up, so "zero" means small against the numbers that cancelled.
@@ -184,19 +188,20 @@ double coclosednessScale(const Mesh& m, const DenseVector<double>& w)
     }
     return std::max(maxAbs(out), 1e-300);
 }
-double closednessScale(const Mesh& m, const DenseVector<double>& w) { return std::max(maxAbs(applyD1(m, w.cwiseAbs())), 1e-300); }
+double closednessScale(const Mesh& m, const DenseVector<double>& w)
+{
+    return std::max(maxAbs(applyD1(m, w.cwiseAbs())), 1e-300);
+}
 
 // Star1 on |w| and |v|: a positive scale for inner products even where star1 has negative entries.
-double absEnergy(const Mesh& m, const DenseVector<double>& w)
-{
-    return w.cwiseAbs2().dot(star1Diagonal(m).cwiseAbs());
-}
+double absEnergy(const Mesh& m, const DenseVector<double>& w) { return w.cwiseAbs2().dot(star1Diagonal(m).cwiseAbs()); }
 
 // A primal homology basis found independently of the code under test: a dual spanning tree over all
 // dual edges, a primal tree avoiding the edges it crosses, and one loop per leftover edge.
 std::vector<std::vector<HalfEdge>> primalHomologyBasis(const Mesh& m)
 {
-    std::vector<char> crossed(static_cast<std::size_t>(m.nEdges()), 0), faceSeen(static_cast<std::size_t>(m.nFaces()), 0);
+    std::vector<char> crossed(static_cast<std::size_t>(m.nEdges()), 0),
+        faceSeen(static_cast<std::size_t>(m.nFaces()), 0);
     std::queue<Face> faces;
     faceSeen[0] = 1;
     faces.push(m.face(0));
@@ -221,7 +226,8 @@ std::vector<std::vector<HalfEdge>> primalHomologyBasis(const Mesh& m)
         vertices.pop();
         for (HalfEdge h : v.outgoing()) {
             const Vertex w = h.tipVertex();
-            if (depth[static_cast<std::size_t>(w.index())] >= 0 || crossed[static_cast<std::size_t>(h.edge().index())]) continue;
+            if (depth[static_cast<std::size_t>(w.index())] >= 0 || crossed[static_cast<std::size_t>(h.edge().index())])
+                continue;
             depth[static_cast<std::size_t>(w.index())] = depth[static_cast<std::size_t>(v.index())] + 1;
             parent[static_cast<std::size_t>(w.index())] = h;
             vertices.push(w);
@@ -230,7 +236,8 @@ std::vector<std::vector<HalfEdge>> primalHomologyBasis(const Mesh& m)
     std::vector<std::vector<HalfEdge>> loops;
     for (Edge e : m.edges()) {
         const HalfEdge h = e.halfedge();
-        const bool inTree = parent[static_cast<std::size_t>(h.tipVertex().index())] == h || parent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
+        const bool inTree = parent[static_cast<std::size_t>(h.tipVertex().index())] == h ||
+                            parent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
         if (crossed[static_cast<std::size_t>(e.index())] || inTree) continue;
         Vertex b = h.tipVertex(), a = h.vertex();
         std::vector<HalfEdge> loop{h}, down;
@@ -270,8 +277,8 @@ std::string countProblem(const Mesh& m, std::size_t count, const char* what)
 {
     const std::size_t want = static_cast<std::size_t>(2 * m.genus());
     if (count == want) return {};
-    return "there are " + std::to_string(count) + " " + what + ", but a closed surface of genus " + std::to_string(m.genus()) +
-           " has exactly 2g = " + std::to_string(want);
+    return "there are " + std::to_string(count) + " " + what + ", but a closed surface of genus " +
+           std::to_string(m.genus()) + " has exactly 2g = " + std::to_string(want);
 }
 
 // ---- Coding 14-15: operators, entry by entry ----------------------------------------------------
@@ -288,8 +295,9 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
         for (int k = 0; k < imaginary.outerSize(); ++k)
             for (SparseMatrix<double>::InnerIterator it(imaginary, k); it; ++it)
                 if (std::abs(it.value()) > in.tolerance)
-                    return CheckOutcome::fail(op + "<Complex>(" + std::to_string(it.row()) + ", " + std::to_string(it.col()) +
-                                              ") has imaginary part " + num(it.value()) + ": the operators' entries are real for every T");
+                    return CheckOutcome::fail(op + "<Complex>(" + std::to_string(it.row()) + ", " +
+                                              std::to_string(it.col()) + ") has imaginary part " + num(it.value()) +
+                                              ": the operators' entries are real for every T");
         A = C.real();
     } else {
         A = run.data.sparse("A");
@@ -297,16 +305,16 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
     const std::string name = op + (complex ? "<Complex>" : "");
     auto shape = [&](long rows, long cols, const char* text) -> std::string {
         if (A.rows() == rows && A.cols() == cols) return {};
-        return name + " is " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) + "; it must be " + text + " = " +
-               std::to_string(rows) + "x" + std::to_string(cols);
+        return name + " is " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) + "; it must be " + text +
+               " = " + std::to_string(rows) + "x" + std::to_string(cols);
     };
     // Every stored nonzero must be an expected entry; the expected ones are compared one by one.
     auto onlyExpected = [&](auto expectedAt) -> std::string {
         for (int k = 0; k < A.outerSize(); ++k)
             for (SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
                 if (it.value() != 0.0 && !expectedAt(static_cast<int>(it.row()), static_cast<int>(it.col())))
-                    return name + "(" + std::to_string(it.row()) + ", " + std::to_string(it.col()) + ") = " + num(it.value()) +
-                           " where the matrix must be zero";
+                    return name + "(" + std::to_string(it.row()) + ", " + std::to_string(it.col()) +
+                           ") = " + num(it.value()) + " where the matrix must be zero";
         return {};
     };
     std::string problem;
@@ -321,14 +329,16 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
             const int tail = e.halfedge().vertex().index(), tip = e.halfedge().tipVertex().index();
             const double a = A.coeff(e.index(), tail), b = A.coeff(e.index(), tip);
             if (a != -1.0 || b != 1.0)
-                return CheckOutcome::fail(name + " row " + std::to_string(e.index()) + " has " + num(a) + " at the tail and " + num(b) +
-                                          " at the tip of " + edgeName(e) + "; it must be -1 at the tail and +1 at the tip" +
-                                          (a == 1.0 && b == -1.0 ? " (this edge is oriented backwards: use e.halfedge())" : ""));
+                return CheckOutcome::fail(
+                    name + " row " + std::to_string(e.index()) + " has " + num(a) + " at the tail and " + num(b) +
+                    " at the tip of " + edgeName(e) + "; it must be -1 at the tail and +1 at the tip" +
+                    (a == 1.0 && b == -1.0 ? " (this edge is oriented backwards: use e.halfedge())" : ""));
         }
         return CheckOutcome::pass();
     }
     if (op == "d1") {
-        if (!(problem = shape(m.nFaces(), m.nEdges(), "|F|x|E| (real faces only)")).empty()) return CheckOutcome::fail(problem);
+        if (!(problem = shape(m.nFaces(), m.nEdges(), "|F|x|E| (real faces only)")).empty())
+            return CheckOutcome::fail(problem);
         problem = onlyExpected([&](int f, int e) {
             for (HalfEdge h : m.face(f).halfedges())
                 if (h.edge().index() == e) return true;
@@ -339,9 +349,10 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
             for (HalfEdge h : f.halfedges()) {
                 const double want = orientationSign(h), got = A.coeff(f.index(), h.edge().index());
                 if (got != want)
-                    return CheckOutcome::fail(name + "(" + std::to_string(f.index()) + ", " + std::to_string(h.edge().index()) + ") = " +
-                                              num(got) + " but face " + std::to_string(f.index()) + " runs " +
-                                              (want > 0 ? "along " : "against ") + edgeName(h.edge()) + ": it must be " + num(want));
+                    return CheckOutcome::fail(
+                        name + "(" + std::to_string(f.index()) + ", " + std::to_string(h.edge().index()) +
+                        ") = " + num(got) + " but face " + std::to_string(f.index()) + " runs " +
+                        (want > 0 ? "along " : "against ") + edgeName(h.edge()) + ": it must be " + num(want));
             }
         return CheckOutcome::pass();
     }
@@ -359,10 +370,12 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
         n = m.nEdges();
         expected = [&](int i) { return cotanWeight(m.edge(i)); };
         describe = [&](int i) {
-            return edgeName(m.edge(i)) + "'s cotan weight (cot a + cot b)/2" + (m.edge(i).onBoundary() ? " (a boundary edge: one angle)" : "");
+            return edgeName(m.edge(i)) + "'s cotan weight (cot a + cot b)/2" +
+                   (m.edge(i).onBoundary() ? " (a boundary edge: one angle)" : "");
         };
     } else if (op == "star2") {
-        if (!(problem = shape(m.nFaces(), m.nFaces(), "|F|x|F| (real faces only)")).empty()) return CheckOutcome::fail(problem);
+        if (!(problem = shape(m.nFaces(), m.nFaces(), "|F|x|F| (real faces only)")).empty())
+            return CheckOutcome::fail(problem);
         n = m.nFaces();
         expected = [&](int i) { return 1.0 / faceArea(m.face(i)); };
         describe = [](int i) { return "one over face " + std::to_string(i) + "'s area"; };
@@ -370,15 +383,18 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
         throw std::invalid_argument("unknown operator '" + op + "'");
     }
     problem = onlyExpected([](int i, int j) { return i == j; });
-    if (!problem.empty()) return CheckOutcome::fail(problem + " (a diagonal Hodge star has entries on the diagonal only)");
+    if (!problem.empty())
+        return CheckOutcome::fail(problem + " (a diagonal Hodge star has entries on the diagonal only)");
     for (int i = 0; i < n; ++i) {
         const double want = expected(i), got = A.coeff(i, i);
         if (std::abs(got - want) > in.tolerance * std::max(1.0, std::abs(want))) {
             std::string extra;
-            if (std::abs(got * want - 1.0) < 1e-6) extra = " (you have its reciprocal)";
-            else if (std::abs(got - 2.0 * want) < 1e-9 * std::abs(want)) extra = " (twice the right value: the 1/2?)";
-            return CheckOutcome::fail(name + "(" + std::to_string(i) + ", " + std::to_string(i) + ") = " + num(got) + " but " + describe(i) +
-                                      " is " + num(want) + extra);
+            if (std::abs(got * want - 1.0) < 1e-6)
+                extra = " (you have its reciprocal)";
+            else if (std::abs(got - 2.0 * want) < 1e-9 * std::abs(want))
+                extra = " (twice the right value: the 1/2?)";
+            return CheckOutcome::fail(name + "(" + std::to_string(i) + ", " + std::to_string(i) + ") = " + num(got) +
+                                      " but " + describe(i) + " is " + num(want) + extra);
         }
     }
     return CheckOutcome::pass();
@@ -420,8 +436,9 @@ CheckOutcome hodgeExact(const CheckInput& in, const MeshRun& run)
     const double reference = coclosednessScale(m, r.omega);
     const Eigen::Index v = argMaxAbs(residual);
     if (std::abs(residual[v]) > in.tolerance * reference)
-        return CheckOutcome::fail("alpha does not solve d0^T star1 d0 alpha = d0^T star1 omega: at vertex " + std::to_string(v) +
-                                  " the two sides differ by " + num(residual[v]) + " (their terms are up to " + num(reference) + ")");
+        return CheckOutcome::fail("alpha does not solve d0^T star1 d0 alpha = d0^T star1 omega: at vertex " +
+                                  std::to_string(v) + " the two sides differ by " + num(residual[v]) +
+                                  " (their terms are up to " + num(reference) + ")");
     return CheckOutcome::pass("relative residual " + num(maxAbs(residual) / reference));
 }
 
@@ -434,8 +451,9 @@ CheckOutcome hodgeCoexact(const CheckInput& in, const MeshRun& run)
     const double reference = closednessScale(m, r.omega);
     const Eigen::Index f = argMaxAbs(residual);
     if (std::abs(residual[f]) > in.tolerance * reference)
-        return CheckOutcome::fail("beta does not solve d1 star1^-1 d1^T star2 beta = d1 omega: on face " + std::to_string(f) +
-                                  " d(delta beta) differs from d(omega) by " + num(residual[f]) + " (omega's circulations add terms up to " + num(reference) + ")");
+        return CheckOutcome::fail("beta does not solve d1 star1^-1 d1^T star2 beta = d1 omega: on face " +
+                                  std::to_string(f) + " d(delta beta) differs from d(omega) by " + num(residual[f]) +
+                                  " (omega's circulations add terms up to " + num(reference) + ")");
     return CheckOutcome::pass("relative residual " + num(maxAbs(residual) / reference));
 }
 
@@ -446,21 +464,22 @@ CheckOutcome hodgeHarmonic(const CheckInput& in, const MeshRun& run)
     const DenseVector<double> rest = r.omega - r.exact - r.coexact - r.harmonic;
     const Eigen::Index e = argMaxAbs(rest);
     if (std::abs(rest[e]) > in.tolerance * r.scale)
-        return CheckOutcome::fail("omega - d alpha - delta beta - gamma is " + num(rest[e]) + " on " + edgeName(m.edge(static_cast<int>(e))) +
+        return CheckOutcome::fail("omega - d alpha - delta beta - gamma is " + num(rest[e]) + " on " +
+                                  edgeName(m.edge(static_cast<int>(e))) +
                                   ": gamma must be exactly what the exact and coexact parts leave of omega");
     const DenseVector<double> curl = applyD1(m, r.harmonic), div = coclosedness(m, r.harmonic);
     const double divScale = coclosednessScale(m, r.omega), curlScale = closednessScale(m, r.omega);
     if (maxAbs(curl) > in.tolerance * curlScale)
-        return CheckOutcome::fail("the harmonic part is not closed: d1 gamma is " + num(curl[argMaxAbs(curl)]) + " on face " +
-                                  std::to_string(argMaxAbs(curl)));
+        return CheckOutcome::fail("the harmonic part is not closed: d1 gamma is " + num(curl[argMaxAbs(curl)]) +
+                                  " on face " + std::to_string(argMaxAbs(curl)));
     if (maxAbs(div) > in.tolerance * divScale)
-        return CheckOutcome::fail("the harmonic part is not co-closed: d0^T star1 gamma is " + num(div[argMaxAbs(div)]) + " at vertex " +
-                                  std::to_string(argMaxAbs(div)));
+        return CheckOutcome::fail("the harmonic part is not co-closed: d0^T star1 gamma is " +
+                                  num(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)));
     // Without handles or holes (2g + b - 1 = 0 on a connected surface) there is no harmonic part.
     const int dimension = m.isClosed() ? 2 * m.genus() : 2 * m.genus() + m.nBoundaryLoops() - 1;
     if (dimension == 0 && maxAbs(r.harmonic) > in.tolerance * r.scale)
-        return CheckOutcome::fail("this surface has no harmonic 1-forms, but gamma reaches " + num(maxAbs(r.harmonic)) + " on " +
-                                  edgeName(m.edge(static_cast<int>(argMaxAbs(r.harmonic)))));
+        return CheckOutcome::fail("this surface has no harmonic 1-forms, but gamma reaches " + num(maxAbs(r.harmonic)) +
+                                  " on " + edgeName(m.edge(static_cast<int>(argMaxAbs(r.harmonic)))));
     if (dimension > 0 && absEnergy(m, r.harmonic) < 1e-8 * absEnergy(m, r.omega))
         return CheckOutcome::fail("gamma is zero, but a random 1-form on a surface with " + std::to_string(dimension) +
                                   " independent harmonic forms has a harmonic part");
@@ -477,11 +496,14 @@ CheckOutcome hodgeOrthogonal(const CheckInput& in, const MeshRun& run)
         const char* name;
         const DenseVector<double>& a;
         const DenseVector<double>& b;
-    } pairs[] = {{"exact and coexact", r.exact, r.coexact}, {"exact and harmonic", r.exact, r.harmonic}, {"coexact and harmonic", r.coexact, r.harmonic}};
+    } pairs[] = {{"exact and coexact", r.exact, r.coexact},
+                 {"exact and harmonic", r.exact, r.harmonic},
+                 {"coexact and harmonic", r.coexact, r.harmonic}};
     for (const auto& p : pairs) {
         const double product = p.a.dot(star1.cwiseProduct(p.b));
         if (std::abs(product) > in.tolerance * energy)
-            return CheckOutcome::fail(std::string("the ") + p.name + " parts are not orthogonal: their star1 inner product is " + num(product) +
+            return CheckOutcome::fail(std::string("the ") + p.name +
+                                      " parts are not orthogonal: their star1 inner product is " + num(product) +
                                       " (omega's energy " + num(energy) + ")");
     }
     return CheckOutcome::pass();
@@ -492,28 +514,33 @@ CheckOutcome hodgeSolvers(const CheckInput&, const MeshRun& run)
     const std::vector<int>& f = run.data.ints("factorizations");
     if (f.size() != 4) throw RunnerDataError("'factorizations' must have 4 counts");
     if (f[0] != 1 || f[1] != 0)
-        return CheckOutcome::fail("computeZeroFormPotential made " + std::to_string(f[0]) + " Cholesky and " + std::to_string(f[1]) +
-                                  " LU factorization(s); its system d0^T star1 d0 is symmetric positive (semi)definite: use one Cholesky "
-                                  "(solvePositiveDefinite)");
+        return CheckOutcome::fail(
+            "computeZeroFormPotential made " + std::to_string(f[0]) + " Cholesky and " + std::to_string(f[1]) +
+            " LU factorization(s); its system d0^T star1 d0 is symmetric positive (semi)definite: use one Cholesky "
+            "(solvePositiveDefinite)");
     if (f[2] != 0 || f[3] != 1)
-        return CheckOutcome::fail("computeTwoFormPotential made " + std::to_string(f[2]) + " Cholesky and " + std::to_string(f[3]) +
-                                  " LU factorization(s); its system d1 star1^-1 d1^T can be indefinite: use one LU (solveSquare)");
+        return CheckOutcome::fail(
+            "computeTwoFormPotential made " + std::to_string(f[2]) + " Cholesky and " + std::to_string(f[3]) +
+            " LU factorization(s); its system d1 star1^-1 d1^T can be indefinite: use one LU (solveSquare)");
     return CheckOutcome::pass();
 }
 
 // ---- Coding 17: tree-cotree ------------------------------------------------------------------------
 
-std::vector<HalfEdge> parentsOf(const RunnerData& data, const std::string& name, const Mesh& m, int count, std::string& problem)
+std::vector<HalfEdge> parentsOf(const RunnerData& data, const std::string& name, const Mesh& m, int count,
+                                std::string& problem)
 {
     const std::vector<int>& raw = data.ints(name);
     if (static_cast<int>(raw.size()) != count) {
-        problem = "'" + name + "' has " + std::to_string(raw.size()) + " entries for " + std::to_string(count) + " elements";
+        problem =
+            "'" + name + "' has " + std::to_string(raw.size()) + " entries for " + std::to_string(count) + " elements";
         return {};
     }
     std::vector<HalfEdge> p;
     for (std::size_t i = 0; i < raw.size(); ++i) {
         if (raw[i] < -1 || raw[i] >= m.nHalfEdges()) {
-            problem = "'" + name + "' entry " + std::to_string(i) + " names halfedge " + std::to_string(raw[i]) + ", which does not exist";
+            problem = "'" + name + "' entry " + std::to_string(i) + " names halfedge " + std::to_string(raw[i]) +
+                      ", which does not exist";
             return {};
         }
         p.push_back(raw[i] < 0 ? HalfEdge() : m.halfedge(raw[i]));
@@ -533,12 +560,14 @@ CheckOutcome primalTree(const CheckInput&, const MeshRun& run)
         if (!h.isValid()) continue;
         ++edges;
         if (h.tipVertex() != v)
-            return CheckOutcome::fail("primalParent[" + std::to_string(v.index()) + "] is halfedge " + std::to_string(h.index()) +
-                                      ", which points to vertex " + std::to_string(h.tipVertex().index()) + ", not to the vertex itself");
+            return CheckOutcome::fail("primalParent[" + std::to_string(v.index()) + "] is halfedge " +
+                                      std::to_string(h.index()) + ", which points to vertex " +
+                                      std::to_string(h.tipVertex().index()) + ", not to the vertex itself");
     }
     if (edges != m.nVertices() - 1)
-        return CheckOutcome::fail("the primal tree has " + std::to_string(edges) + " edges; a spanning tree of " + std::to_string(m.nVertices()) +
-                                  " vertices has |V| - 1 = " + std::to_string(m.nVertices() - 1) + " (exactly one vertex, the root, has no parent)");
+        return CheckOutcome::fail("the primal tree has " + std::to_string(edges) + " edges; a spanning tree of " +
+                                  std::to_string(m.nVertices()) + " vertices has |V| - 1 = " +
+                                  std::to_string(m.nVertices() - 1) + " (exactly one vertex, the root, has no parent)");
     // Following parents from every vertex reaches the root: no cycles.
     std::vector<int> state(static_cast<std::size_t>(m.nVertices()), 0);  // 0 unknown, 1 on the path, 2 reaches the root
     for (Vertex start : m.vertices()) {
@@ -552,8 +581,8 @@ CheckOutcome primalTree(const CheckInput&, const MeshRun& run)
             v = h.vertex().index();
         }
         if (state[static_cast<std::size_t>(v)] == 1 && parent[static_cast<std::size_t>(v)].isValid())
-            return CheckOutcome::fail("following primalParent from vertex " + std::to_string(start.index()) + " goes round a cycle through vertex " +
-                                      std::to_string(v) + ": it is not a tree");
+            return CheckOutcome::fail("following primalParent from vertex " + std::to_string(start.index()) +
+                                      " goes round a cycle through vertex " + std::to_string(v) + ": it is not a tree");
         for (int p : path) state[static_cast<std::size_t>(p)] = 2;
     }
     return CheckOutcome::pass();
@@ -570,7 +599,8 @@ CheckOutcome dualCotree(const CheckInput& in, const MeshRun& run)
     if (!problem.empty()) return CheckOutcome::fail(problem);
     auto inPrimal = [&](Edge e) {
         const HalfEdge h = e.halfedge();
-        return vparent[static_cast<std::size_t>(h.tipVertex().index())] == h || vparent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
+        return vparent[static_cast<std::size_t>(h.tipVertex().index())] == h ||
+               vparent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
     };
     int edges = 0;
     for (Face f : m.faces()) {
@@ -578,16 +608,19 @@ CheckOutcome dualCotree(const CheckInput& in, const MeshRun& run)
         if (!h.isValid()) continue;
         ++edges;
         if (h.face() != f)
-            return CheckOutcome::fail("dualParent[" + std::to_string(f.index()) + "] is halfedge " + std::to_string(h.index()) + " of face " +
-                                      std::to_string(h.face().index()) + "; it must be a halfedge of face " + std::to_string(f.index()) +
+            return CheckOutcome::fail("dualParent[" + std::to_string(f.index()) + "] is halfedge " +
+                                      std::to_string(h.index()) + " of face " + std::to_string(h.face().index()) +
+                                      "; it must be a halfedge of face " + std::to_string(f.index()) +
                                       " (its dual runs from the parent into the face)");
-        if (h.flip().onBoundary()) return CheckOutcome::fail("dualParent[" + std::to_string(f.index()) + "] crosses a boundary edge");
+        if (h.flip().onBoundary())
+            return CheckOutcome::fail("dualParent[" + std::to_string(f.index()) + "] crosses a boundary edge");
         if (inPrimal(h.edge()))
-            return CheckOutcome::fail("the cotree edge into face " + std::to_string(f.index()) + " crosses " + edgeName(h.edge()) +
-                                      ", which is in the primal tree: the cotree must avoid it");
+            return CheckOutcome::fail("the cotree edge into face " + std::to_string(f.index()) + " crosses " +
+                                      edgeName(h.edge()) + ", which is in the primal tree: the cotree must avoid it");
     }
     if (edges != m.nFaces() - 1)
-        return CheckOutcome::fail("the dual cotree has " + std::to_string(edges) + " dual edges; a spanning tree of " + std::to_string(m.nFaces()) +
+        return CheckOutcome::fail("the dual cotree has " + std::to_string(edges) + " dual edges; a spanning tree of " +
+                                  std::to_string(m.nFaces()) +
                                   " faces has |F| - 1 = " + std::to_string(m.nFaces() - 1));
     std::vector<int> state(static_cast<std::size_t>(m.nFaces()), 0);
     for (Face start : m.faces()) {
@@ -601,7 +634,8 @@ CheckOutcome dualCotree(const CheckInput& in, const MeshRun& run)
             f = h.flip().face().index();
         }
         if (state[static_cast<std::size_t>(f)] == 1 && parent[static_cast<std::size_t>(f)].isValid())
-            return CheckOutcome::fail("following dualParent from face " + std::to_string(start.index()) + " goes round a cycle: it is not a tree");
+            return CheckOutcome::fail("following dualParent from face " + std::to_string(start.index()) +
+                                      " goes round a cycle: it is not a tree");
         for (int p : path) state[static_cast<std::size_t>(p)] = 2;
     }
     return CheckOutcome::pass();
@@ -621,30 +655,34 @@ CheckOutcome generatorsValid(const CheckInput& in, const MeshRun& run)
     const std::vector<HalfEdge> fparent = parentsOf(run.data, "dual_parent", m, m.nFaces(), problem);
     auto inPrimal = [&](Edge e) {
         const HalfEdge h = e.halfedge();
-        return vparent[static_cast<std::size_t>(h.tipVertex().index())] == h || vparent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
+        return vparent[static_cast<std::size_t>(h.tipVertex().index())] == h ||
+               vparent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
     };
     auto inDual = [&](Edge e) {
         const HalfEdge h = e.halfedge();
-        return fparent[static_cast<std::size_t>(h.face().index())] == h || fparent[static_cast<std::size_t>(h.flip().face().index())] == h.flip();
+        return fparent[static_cast<std::size_t>(h.face().index())] == h ||
+               fparent[static_cast<std::size_t>(h.flip().face().index())] == h.flip();
     };
     std::vector<int> owner(static_cast<std::size_t>(m.nEdges()), -1);
     for (std::size_t i = 0; i < g.loops.size(); ++i) {
         int outside = -1, count = 0;
         for (HalfEdge h : g.loops[i]) {
             if (inPrimal(h.edge()))
-                return CheckOutcome::fail("generator " + std::to_string(i) + " crosses " + edgeName(h.edge()) +
-                                          ", an edge of the primal tree: generators close through edges in neither tree");
+                return CheckOutcome::fail(
+                    "generator " + std::to_string(i) + " crosses " + edgeName(h.edge()) +
+                    ", an edge of the primal tree: generators close through edges in neither tree");
             if (!inDual(h.edge())) {
                 outside = h.edge().index();
                 ++count;
             }
         }
         if (count != 1)
-            return CheckOutcome::fail("generator " + std::to_string(i) + " crosses " + std::to_string(count) +
-                                      " edges outside both trees; each generator is one such edge closed up through the cotree");
+            return CheckOutcome::fail(
+                "generator " + std::to_string(i) + " crosses " + std::to_string(count) +
+                " edges outside both trees; each generator is one such edge closed up through the cotree");
         if (owner[static_cast<std::size_t>(outside)] >= 0)
-            return CheckOutcome::fail("generators " + std::to_string(owner[static_cast<std::size_t>(outside)]) + " and " + std::to_string(i) +
-                                      " both close through " + edgeName(m.edge(outside)));
+            return CheckOutcome::fail("generators " + std::to_string(owner[static_cast<std::size_t>(outside)]) +
+                                      " and " + std::to_string(i) + " both close through " + edgeName(m.edge(outside)));
         owner[static_cast<std::size_t>(outside)] = static_cast<int>(i);
     }
     return CheckOutcome::pass();
@@ -667,9 +705,12 @@ CheckOutcome generatorsBasis(const CheckInput&, const MeshRun& run)
     }
     const double det = M.rows() == M.cols() ? M.determinant() : 0.0;
     if (std::abs(std::abs(det) - 1.0) > 1e-9)
-        return CheckOutcome::fail("the generators are not a basis of the homology: their intersection numbers with a basis of primal loops "
-                                  "have determinant " + num(det) + " (a basis gives +-1; 0 means some generator is contractible or "
-                                  "repeats another)");
+        return CheckOutcome::fail(
+            "the generators are not a basis of the homology: their intersection numbers with a basis of primal loops "
+            "have determinant " +
+            num(det) +
+            " (a basis gives +-1; 0 means some generator is contractible or "
+            "repeats another)");
     return CheckOutcome::pass();
 }
 
@@ -682,20 +723,25 @@ CheckOutcome closedForms(const CheckInput&, const MeshRun& run)
     if (!g.problem.empty()) return CheckOutcome::fail(g.problem);
     const std::vector<DenseVector<double>> forms = formsOf(run.data, "forms", m);
     if (forms.size() != g.loops.size())
-        return CheckOutcome::fail(std::to_string(forms.size()) + " forms for " + std::to_string(g.loops.size()) + " generators");
+        return CheckOutcome::fail(std::to_string(forms.size()) + " forms for " + std::to_string(g.loops.size()) +
+                                  " generators");
     for (std::size_t i = 0; i < forms.size(); ++i) {
         const DenseVector<double> curl = applyD1(m, forms[i]);
         if (maxAbs(curl) != 0.0)
-            return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is not closed: d1 of it is " + num(curl[argMaxAbs(curl)]) +
-                                      " on face " + std::to_string(argMaxAbs(curl)) + " (mind the orientation of each crossing)");
+            return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is not closed: d1 of it is " +
+                                      num(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)) +
+                                      " (mind the orientation of each crossing)");
         const DenseVector<double> chain = loopChain(m, g.loops[i]);
         if ((forms[i] + chain).cwiseAbs().maxCoeff() == 0.0 && maxAbs(chain) > 0.0)
-            return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " has the opposite sign everywhere: +1 goes on edges "
+            return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) +
+                                      " has the opposite sign everywhere: +1 goes on edges "
                                       "crossed along their dual edge (orientationSign(h) = +1)");
         for (Edge e : m.edges())
             if (forms[i][e.index()] != chain[e.index()])
-                return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is " + num(forms[i][e.index()]) + " on " + edgeName(e) +
-                                          ", which the loop crosses " + num(chain[e.index()]) + " time(s) along its dual edge (net)");
+                return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is " +
+                                          num(forms[i][e.index()]) + " on " + edgeName(e) +
+                                          ", which the loop crosses " + num(chain[e.index()]) +
+                                          " time(s) along its dual edge (net)");
     }
     return CheckOutcome::pass();
 }
@@ -724,8 +770,8 @@ CheckOutcome harmonicClosed(const CheckInput& in, const MeshRun& run)
     for (std::size_t i = 0; i < b.forms.size(); ++i) {
         const DenseVector<double> curl = applyD1(m, b.forms[i]);
         if (maxAbs(curl) > in.tolerance * closednessScale(m, b.forms[i]))
-            return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not closed: d1 of it is " + num(curl[argMaxAbs(curl)]) + " on face " +
-                                      std::to_string(argMaxAbs(curl)));
+            return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not closed: d1 of it is " +
+                                      num(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)));
     }
     return CheckOutcome::pass();
 }
@@ -738,8 +784,9 @@ CheckOutcome harmonicCoclosed(const CheckInput& in, const MeshRun& run)
     for (std::size_t i = 0; i < b.forms.size(); ++i) {
         const DenseVector<double> div = coclosedness(m, b.forms[i]);
         if (maxAbs(div) > in.tolerance * coclosednessScale(m, b.forms[i]))
-            return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not co-closed: d0^T star1 of it is " + num(div[argMaxAbs(div)]) +
-                                      " at vertex " + std::to_string(argMaxAbs(div)) + " (was its exact part d0 alpha subtracted?)");
+            return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not co-closed: d0^T star1 of it is " +
+                                      num(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)) +
+                                      " (was its exact part d0 alpha subtracted?)");
     }
     return CheckOutcome::pass();
 }
@@ -754,13 +801,16 @@ CheckOutcome harmonicIndependent(const CheckInput& in, const MeshRun& run)
     const auto n = static_cast<Eigen::Index>(b.forms.size());
     DenseMatrix<double> gram(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index j = 0; j < n; ++j) gram(i, j) = b.forms[static_cast<std::size_t>(i)].dot(star1.cwiseProduct(b.forms[static_cast<std::size_t>(j)]));
+        for (Eigen::Index j = 0; j < n; ++j)
+            gram(i, j) =
+                b.forms[static_cast<std::size_t>(i)].dot(star1.cwiseProduct(b.forms[static_cast<std::size_t>(j)]));
     const Eigen::SelfAdjointEigenSolver<DenseMatrix<double>> eig(gram);
     const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
     const double limit = in.params.value("max_condition", 1e6);
     if (!(lo > 0.0) || hi / lo > limit)
-        return CheckOutcome::fail("the Gram matrix of the harmonic forms (star1 inner products) has eigenvalues from " + num(lo) + " to " + num(hi) +
-                                  ": the forms are (nearly) linearly dependent, not a basis (condition limit " + num(limit) + ")");
+        return CheckOutcome::fail(
+            "the Gram matrix of the harmonic forms (star1 inner products) has eigenvalues from " + num(lo) + " to " +
+            num(hi) + ": the forms are (nearly) linearly dependent, not a basis (condition limit " + num(limit) + ")");
     return CheckOutcome::pass("Gram condition number " + num(hi / lo));
 }
 
@@ -769,9 +819,11 @@ CheckOutcome harmonicFactorOnce(const CheckInput&, const MeshRun& run)
     const std::vector<int>& f = run.data.ints("factorizations");
     if (f.size() != 2) throw RunnerDataError("'factorizations' must have 2 counts");
     if (f[0] != 1)
-        return CheckOutcome::fail("HarmonicBases::build made " + std::to_string(f[0]) +
-                                  " factorizations; factor the Laplacian once (into `laplacian`) and backsolve per generator");
-    if (f[1] != 1) return CheckOutcome::fail("after HarmonicBases::build the member `laplacian` is empty; Connection reuses it");
+        return CheckOutcome::fail(
+            "HarmonicBases::build made " + std::to_string(f[0]) +
+            " factorizations; factor the Laplacian once (into `laplacian`) and backsolve per generator");
+    if (f[1] != 1)
+        return CheckOutcome::fail("after HarmonicBases::build the member `laplacian` is empty; Connection reuses it");
     return CheckOutcome::pass();
 }
 
@@ -784,8 +836,8 @@ CheckOutcome gaussBonnet(const CheckInput& in, const MeshRun& run)
     const Mesh& m = *run.mesh;
     const double total = curvatureOf(run).sum(), want = 2.0 * PI * m.eulerCharacteristic();
     if (std::abs(total - want) > in.tolerance * std::max(1.0, std::abs(want)))
-        return CheckOutcome::fail("the total Gauss curvature is " + num(total) + " but Gauss-Bonnet says 2 pi chi = " + num(want) + " (chi = " +
-                                  std::to_string(m.eulerCharacteristic()) + ")" +
+        return CheckOutcome::fail("the total Gauss curvature is " + num(total) + " but Gauss-Bonnet says 2 pi chi = " +
+                                  num(want) + " (chi = " + std::to_string(m.eulerCharacteristic()) + ")" +
                                   (m.isClosed() ? "" : "; boundary vertices count pi minus their angles"));
     return CheckOutcome::pass();
 }
@@ -797,9 +849,10 @@ CheckOutcome angleDefects(const CheckInput& in, const MeshRun& run)
     for (Vertex v : m.vertices()) {
         const double want = angleDefect(v);
         if (std::abs(K[v.index()] - want) > in.tolerance)
-            return CheckOutcome::fail("vertex " + std::to_string(v.index()) + (v.onBoundary() ? " (on the boundary)" : "") + " has totalGaussCurvature " +
-                                      num(K[v.index()]) + " but its angle defect " + (v.onBoundary() ? "pi" : "2 pi") + " - (sum of angles) is " +
-                                      num(want));
+            return CheckOutcome::fail("vertex " + std::to_string(v.index()) +
+                                      (v.onBoundary() ? " (on the boundary)" : "") + " has totalGaussCurvature " +
+                                      num(K[v.index()]) + " but its angle defect " + (v.onBoundary() ? "pi" : "2 pi") +
+                                      " - (sum of angles) is " + num(want));
     }
     return CheckOutcome::pass();
 }
@@ -815,23 +868,30 @@ CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
     const DenseMatrix<double>& P = run.data.dense("period");
     const auto n = static_cast<Eigen::Index>(g.loops.size());
     if (P.rows() != n || P.cols() != n || static_cast<Eigen::Index>(xi.size()) != n)
-        return CheckOutcome::fail("the period matrix is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) + "; with " +
-                                  std::to_string(n) + " generators it must be " + std::to_string(n) + "x" + std::to_string(n));
+        return CheckOutcome::fail("the period matrix is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) +
+                                  "; with " + std::to_string(n) + " generators it must be " + std::to_string(n) + "x" +
+                                  std::to_string(n));
     double scale = 0.0;
     for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index j = 0; j < n; ++j) scale = std::max(scale, std::abs(integrate(g.loops[static_cast<std::size_t>(i)], xi[static_cast<std::size_t>(j)])));
+        for (Eigen::Index j = 0; j < n; ++j)
+            scale = std::max(
+                scale, std::abs(integrate(g.loops[static_cast<std::size_t>(i)], xi[static_cast<std::size_t>(j)])));
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j) {
             const double want = integrate(g.loops[static_cast<std::size_t>(i)], xi[static_cast<std::size_t>(j)]);
             if (std::abs(P(i, j) - want) > in.tolerance * std::max(1.0, scale))
-                return CheckOutcome::fail("P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(P(i, j)) + " but dual basis form " +
-                                          std::to_string(j) + " integrates to " + num(want) + " along generator " + std::to_string(i) +
-                                          " (row = generator, column = basis form; sum orientationSign(h) * xi_j[edge(h)])");
+                return CheckOutcome::fail(
+                    "P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(P(i, j)) +
+                    " but dual basis form " + std::to_string(j) + " integrates to " + num(want) + " along generator " +
+                    std::to_string(i) +
+                    " (row = generator, column = basis form; sum orientationSign(h) * xi_j[edge(h)])");
         }
     if (n > 0) {
         const Eigen::JacobiSVD<DenseMatrix<double>> svd(P);
         const double lo = svd.singularValues().minCoeff(), hi = svd.singularValues().maxCoeff();
-        if (!(lo > 1e-8 * hi)) return CheckOutcome::fail("the period matrix is singular (singular values " + num(lo) + " to " + num(hi) + ")");
+        if (!(lo > 1e-8 * hi))
+            return CheckOutcome::fail("the period matrix is singular (singular values " + num(lo) + " to " + num(hi) +
+                                      ")");
     }
     return CheckOutcome::pass();
 }
@@ -856,10 +916,14 @@ CheckOutcome connectionCells(const CheckInput& in, const MeshRun& run)
         const double want = -angleDefect(v) + 2.0 * PI * k[v];
         if (std::abs(cells[v.index()] - want) > in.tolerance) {
             std::string extra;
-            if (std::abs(cells[v.index()] + angleDefect(v) + 2.0 * PI * k[v]) < in.tolerance) extra = " (the singularity's sign is flipped)";
-            else if (std::abs(cells[v.index()] - angleDefect(v) - 2.0 * PI * k[v]) < in.tolerance) extra = " (the curvature's sign is flipped)";
-            return CheckOutcome::fail("around vertex " + std::to_string(v.index()) + " (index k = " + std::to_string(k[v]) + ", angle defect K = " +
-                                      num(angleDefect(v)) + ") d0^T phi is " + num(cells[v.index()]) + " but must be -K + 2 pi k = " + num(want) + extra);
+            if (std::abs(cells[v.index()] + angleDefect(v) + 2.0 * PI * k[v]) < in.tolerance)
+                extra = " (the singularity's sign is flipped)";
+            else if (std::abs(cells[v.index()] - angleDefect(v) - 2.0 * PI * k[v]) < in.tolerance)
+                extra = " (the curvature's sign is flipped)";
+            return CheckOutcome::fail("around vertex " + std::to_string(v.index()) +
+                                      " (index k = " + std::to_string(k[v]) +
+                                      ", angle defect K = " + num(angleDefect(v)) + ") d0^T phi is " +
+                                      num(cells[v.index()]) + " but must be -K + 2 pi k = " + num(want) + extra);
         }
     }
     return CheckOutcome::pass();
@@ -877,8 +941,9 @@ CheckOutcome connectionGenerators(const CheckInput& in, const MeshRun& run)
     for (std::size_t i = 0; i < g.loops.size(); ++i) {
         const double want = levicivitaHolonomy(g.loops[i]) + 2.0 * PI * turns[i], got = integrate(g.loops[i], phi);
         if (std::abs(got - want) > in.tolerance)
-            return CheckOutcome::fail("phi integrates to " + num(got) + " along generator " + std::to_string(i) + " but its target is " + num(want) +
-                                      " (generatorTargets[" + std::to_string(i) + "])");
+            return CheckOutcome::fail("phi integrates to " + num(got) + " along generator " + std::to_string(i) +
+                                      " but its target is " + num(want) + " (generatorTargets[" + std::to_string(i) +
+                                      "])");
     }
     return CheckOutcome::pass();
 }
@@ -891,15 +956,18 @@ CheckOutcome connectionField(const CheckInput& in, const MeshRun& run)
     const FaceData<Vector3> u = connectionToFaceVectors(m, phi);
     for (Face f : m.faces())
         if (std::abs(u[f].norm() - 1.0) > 1e-12)
-            return CheckOutcome::fail("face " + std::to_string(f.index()) + " gets a vector of length " + num(u[f].norm()) + " (unreached?)");
+            return CheckOutcome::fail("face " + std::to_string(f.index()) + " gets a vector of length " +
+                                      num(u[f].norm()) + " (unreached?)");
     // Trivial: transporting across every dual edge, not only the tree's, agrees with the neighbour.
     for (Edge e : m.edges()) {
         const HalfEdge h = e.halfedge();
-        const double mismatch = wrapAngle(theta[h.face()] - theta[h.flip().face()] - transportAngle(e) + phi[e.index()]);
+        const double mismatch =
+            wrapAngle(theta[h.face()] - theta[h.flip().face()] - transportAngle(e) + phi[e.index()]);
         if (std::abs(mismatch) > in.tolerance)
             return CheckOutcome::fail("the field is not consistent across " + edgeName(e) + ": transported from face " +
-                                      std::to_string(h.flip().face().index()) + " it differs from face " + std::to_string(h.face().index()) +
-                                      "'s vector by " + num(mismatch) + " rad, so the connection is not trivial");
+                                      std::to_string(h.flip().face().index()) + " it differs from face " +
+                                      std::to_string(h.face().index()) + "'s vector by " + num(mismatch) +
+                                      " rad, so the connection is not trivial");
     }
     return CheckOutcome::pass();
 }
@@ -912,13 +980,15 @@ CheckOutcome connectionSmoothest(const CheckInput& in, const MeshRun& run)
     const DenseVector<double> star1 = star1Diagonal(m);
     for (Eigen::Index e = 0; e < star1.size(); ++e)
         if (std::abs(star1[e]) < 1e-12 * star1.cwiseAbs().maxCoeff())
-            throw std::invalid_argument("this check needs a mesh whose star1 has no zero entries (edge " + std::to_string(e) + ")");
+            throw std::invalid_argument("this check needs a mesh whose star1 has no zero entries (edge " +
+                                        std::to_string(e) + ")");
     const DenseVector<double> curl = applyD1(m, phi.cwiseQuotient(star1));
     const double scale = closednessScale(m, phi.cwiseQuotient(star1));
     if (maxAbs(curl) > in.tolerance * scale)
-        return CheckOutcome::fail("phi is not the smoothest such connection: it has a part d1^T a in the null space of d0^T (on face " +
-                                  std::to_string(argMaxAbs(curl)) + " d1 star1^-1 phi = " + num(curl[argMaxAbs(curl)]) +
-                                  "); build it from star1 d0 betaTilde and the harmonic dual forms only");
+        return CheckOutcome::fail(
+            "phi is not the smoothest such connection: it has a part d1^T a in the null space of d0^T (on face " +
+            std::to_string(argMaxAbs(curl)) + " d1 star1^-1 phi = " + num(curl[argMaxAbs(curl)]) +
+            "); build it from star1 d0 betaTilde and the harmonic dual forms only");
     return CheckOutcome::pass();
 }
 
@@ -927,8 +997,9 @@ CheckOutcome connectionNoRefactor(const CheckInput&, const MeshRun& run)
     const std::vector<int>& f = run.data.ints("factorizations");
     if (f.size() != 1) throw RunnerDataError("'factorizations' must have 1 count");
     if (f[0] != 0)
-        return CheckOutcome::fail("Connection::compute made " + std::to_string(f[0]) +
-                                  " factorization(s); reuse harmonicBases.laplacian so moving a singularity costs one backsolve");
+        return CheckOutcome::fail(
+            "Connection::compute made " + std::to_string(f[0]) +
+            " factorization(s); reuse harmonicBases.laplacian so moving a singularity costs one backsolve");
     return CheckOutcome::pass();
 }
 
@@ -936,58 +1007,96 @@ const std::vector<ParamSpec> kNoParams = {};
 
 }  // namespace
 
-DEC_CHECK({"ch08_operator_entries", "ch08.operator",
-           "every entry of one DEC operator (d0, d1: exact +-1 with the documented orientation and sparsity; star0/1/2: diagonal, "
+DEC_CHECK({"ch08_operator_entries",
+           "ch08.operator",
+           "every entry of one DEC operator (d0, d1: exact +-1 with the documented orientation and sparsity; "
+           "star0/1/2: diagonal, "
            "dual areas / cotan weights / inverse face areas)",
            {{"operator", ParamType::String, true, "d0 | d1 | star0 | star1 | star2"},
             {"complex", ParamType::Boolean, false, "build it with T = Complex (imaginary parts must be zero)"}},
-           MeshRequirement::Any, nullptr, operatorEntries, nullptr});
-DEC_CHECK({"ch08_hodge_exact", "ch08.hodge", "the 0-form potential solves d0^T star1 d0 alpha = d0^T star1 omega (random omega from the seed)",
-           kNoParams, MeshRequirement::Any, nullptr, hodgeExact, nullptr});
-DEC_CHECK({"ch08_hodge_coexact", "ch08.hodge", "the 2-form potential gives d(delta beta) = d omega (random omega from the seed)", kNoParams,
+           MeshRequirement::Any,
+           nullptr,
+           operatorEntries,
+           nullptr});
+DEC_CHECK({"ch08_hodge_exact", "ch08.hodge",
+           "the 0-form potential solves d0^T star1 d0 alpha = d0^T star1 omega (random omega from the seed)", kNoParams,
+           MeshRequirement::Any, nullptr, hodgeExact, nullptr});
+DEC_CHECK({"ch08_hodge_coexact", "ch08.hodge",
+           "the 2-form potential gives d(delta beta) = d omega (random omega from the seed)", kNoParams,
            MeshRequirement::Any, nullptr, hodgeCoexact, nullptr});
 DEC_CHECK({"ch08_hodge_harmonic", "ch08.hodge",
-           "gamma = omega - d alpha - delta beta, closed and co-closed, zero on surfaces without harmonic forms", kNoParams, MeshRequirement::Any,
-           nullptr, hodgeHarmonic, nullptr});
-DEC_CHECK({"ch08_hodge_orthogonal", "ch08.hodge", "the three parts are mutually orthogonal in the star1 inner product", kNoParams,
-           MeshRequirement::Any, nullptr, hodgeOrthogonal, nullptr});
-DEC_CHECK({"ch08_hodge_solvers", "ch08.hodge", "one Cholesky for the 0-form potential, one LU for the 2-form potential", kNoParams,
-           MeshRequirement::Any, nullptr, hodgeSolvers, nullptr});
-DEC_CHECK({"ch08_primal_tree", "ch08.treecotree", "a spanning tree of |V| - 1 primal edges", kNoParams, MeshRequirement::Closed,
-           [](const nlohmann::json&) { return nlohmann::json{{"steps", 1}}; }, primalTree, nullptr});
-DEC_CHECK({"ch08_dual_cotree", "ch08.treecotree", "a spanning tree of |F| - 1 dual edges crossing no primal tree edge", kNoParams,
-           MeshRequirement::Closed, [](const nlohmann::json&) { return nlohmann::json{{"steps", 2}}; }, dualCotree, nullptr});
+           "gamma = omega - d alpha - delta beta, closed and co-closed, zero on surfaces without harmonic forms",
+           kNoParams, MeshRequirement::Any, nullptr, hodgeHarmonic, nullptr});
+DEC_CHECK({"ch08_hodge_orthogonal", "ch08.hodge", "the three parts are mutually orthogonal in the star1 inner product",
+           kNoParams, MeshRequirement::Any, nullptr, hodgeOrthogonal, nullptr});
+DEC_CHECK({"ch08_hodge_solvers", "ch08.hodge", "one Cholesky for the 0-form potential, one LU for the 2-form potential",
+           kNoParams, MeshRequirement::Any, nullptr, hodgeSolvers, nullptr});
+DEC_CHECK({"ch08_primal_tree", "ch08.treecotree", "a spanning tree of |V| - 1 primal edges", kNoParams,
+           MeshRequirement::Closed,
+           [](const nlohmann::json&) {
+               return nlohmann::json{{"steps", 1}};
+           },
+           primalTree, nullptr});
+DEC_CHECK({"ch08_dual_cotree", "ch08.treecotree", "a spanning tree of |F| - 1 dual edges crossing no primal tree edge",
+           kNoParams, MeshRequirement::Closed,
+           [](const nlohmann::json&) {
+               return nlohmann::json{{"steps", 2}};
+           },
+           dualCotree, nullptr});
 DEC_CHECK({"ch08_generators", "ch08.treecotree",
-           "exactly 2g generators, closed dual loops, each closing through one edge in neither tree and crossing no primal tree edge",
-           kNoParams, MeshRequirement::Closed, [](const nlohmann::json&) { return nlohmann::json{{"steps", 3}}; }, generatorsValid, nullptr});
+           "exactly 2g generators, closed dual loops, each closing through one edge in neither tree and crossing no "
+           "primal tree edge",
+           kNoParams, MeshRequirement::Closed,
+           [](const nlohmann::json&) {
+               return nlohmann::json{{"steps", 3}};
+           },
+           generatorsValid, nullptr});
 DEC_CHECK({"ch08_generators_homology", "ch08.treecotree",
-           "the generators form a basis of the first homology (intersection numbers with a primal basis have determinant +-1)", kNoParams,
-           MeshRequirement::Closed, [](const nlohmann::json&) { return nlohmann::json{{"steps", 3}}; }, generatorsBasis, nullptr});
-DEC_CHECK({"ch08_closed_forms", "ch08.closedforms", "each generator's 1-form is its crossing chain (+1 along a dual edge), hence closed",
-           kNoParams, MeshRequirement::Closed, nullptr, closedForms, nullptr});
-DEC_CHECK({"ch08_harmonic_closed", "ch08.harmonic", "2g harmonic forms, each closed (d1 gamma = 0)", kNoParams, MeshRequirement::Closed,
-           nullptr, harmonicClosed, nullptr});
-DEC_CHECK({"ch08_harmonic_coclosed", "ch08.harmonic", "2g harmonic forms, each co-closed (d0^T star1 gamma = 0)", kNoParams,
-           MeshRequirement::Closed, nullptr, harmonicCoclosed, nullptr});
-DEC_CHECK({"ch08_harmonic_independent", "ch08.harmonic", "2g harmonic forms with a well-conditioned star1 Gram matrix (any basis)",
-           {{"max_condition", ParamType::Number, false, "largest allowed condition number (default 1e6)"}}, MeshRequirement::Closed, nullptr,
-           harmonicIndependent, nullptr});
-DEC_CHECK({"ch08_harmonic_factor_once", "ch08.harmonic", "building the bases factors the Laplacian exactly once and keeps the factor",
-           kNoParams, MeshRequirement::Closed, nullptr, harmonicFactorOnce, nullptr});
-DEC_CHECK({"ch08_gauss_bonnet", "ch08.gauss", "the angle defects sum to 2 pi chi", kNoParams, MeshRequirement::Any, nullptr, gaussBonnet, nullptr});
-DEC_CHECK({"ch08_angle_defects", "ch08.gauss", "each vertex's total Gauss curvature is its angle defect", kNoParams, MeshRequirement::Any,
-           nullptr, angleDefects, nullptr});
-DEC_CHECK({"ch08_period_matrix", "ch08.period", "P(i, j) = integral of dual basis form j along generator i, invertible", kNoParams,
-           MeshRequirement::GenusAtLeastOne, nullptr, periodMatrix, nullptr});
-DEC_CHECK({"ch08_connection_cells", "ch08.connection", "d0^T phi = -K + 2 pi k around every dual cell (random k from the seed)", kNoParams,
-           MeshRequirement::Closed, nullptr, connectionCells, nullptr});
-DEC_CHECK({"ch08_connection_generators", "ch08.connection", "phi integrates to each generator's target (random whole turns from the seed)",
-           kNoParams, MeshRequirement::Closed, nullptr, connectionGenerators, nullptr});
-DEC_CHECK({"ch08_connection_field", "ch08.connection", "the transported unit field is consistent across every dual edge (a trivial connection)",
-           kNoParams, MeshRequirement::Closed, nullptr, connectionField, nullptr});
-DEC_CHECK({"ch08_connection_smoothest", "ch08.connection", "phi has no part in the null space of d0^T (the smoothest trivial connection)",
-           kNoParams, MeshRequirement::Closed, nullptr, connectionSmoothest, nullptr});
-DEC_CHECK({"ch08_connection_no_refactor", "ch08.connection", "compute() reuses the factored Laplacian: no new factorization", kNoParams,
-           MeshRequirement::Closed, nullptr, connectionNoRefactor, nullptr});
+           "the generators form a basis of the first homology (intersection numbers with a primal basis have "
+           "determinant +-1)",
+           kNoParams, MeshRequirement::Closed,
+           [](const nlohmann::json&) {
+               return nlohmann::json{{"steps", 3}};
+           },
+           generatorsBasis, nullptr});
+DEC_CHECK({"ch08_closed_forms", "ch08.closedforms",
+           "each generator's 1-form is its crossing chain (+1 along a dual edge), hence closed", kNoParams,
+           MeshRequirement::Closed, nullptr, closedForms, nullptr});
+DEC_CHECK({"ch08_harmonic_closed", "ch08.harmonic", "2g harmonic forms, each closed (d1 gamma = 0)", kNoParams,
+           MeshRequirement::Closed, nullptr, harmonicClosed, nullptr});
+DEC_CHECK({"ch08_harmonic_coclosed", "ch08.harmonic", "2g harmonic forms, each co-closed (d0^T star1 gamma = 0)",
+           kNoParams, MeshRequirement::Closed, nullptr, harmonicCoclosed, nullptr});
+DEC_CHECK({"ch08_harmonic_independent",
+           "ch08.harmonic",
+           "2g harmonic forms with a well-conditioned star1 Gram matrix (any basis)",
+           {{"max_condition", ParamType::Number, false, "largest allowed condition number (default 1e6)"}},
+           MeshRequirement::Closed,
+           nullptr,
+           harmonicIndependent,
+           nullptr});
+DEC_CHECK({"ch08_harmonic_factor_once", "ch08.harmonic",
+           "building the bases factors the Laplacian exactly once and keeps the factor", kNoParams,
+           MeshRequirement::Closed, nullptr, harmonicFactorOnce, nullptr});
+DEC_CHECK({"ch08_gauss_bonnet", "ch08.gauss", "the angle defects sum to 2 pi chi", kNoParams, MeshRequirement::Any,
+           nullptr, gaussBonnet, nullptr});
+DEC_CHECK({"ch08_angle_defects", "ch08.gauss", "each vertex's total Gauss curvature is its angle defect", kNoParams,
+           MeshRequirement::Any, nullptr, angleDefects, nullptr});
+DEC_CHECK({"ch08_period_matrix", "ch08.period", "P(i, j) = integral of dual basis form j along generator i, invertible",
+           kNoParams, MeshRequirement::GenusAtLeastOne, nullptr, periodMatrix, nullptr});
+DEC_CHECK({"ch08_connection_cells", "ch08.connection",
+           "d0^T phi = -K + 2 pi k around every dual cell (random k from the seed)", kNoParams, MeshRequirement::Closed,
+           nullptr, connectionCells, nullptr});
+DEC_CHECK({"ch08_connection_generators", "ch08.connection",
+           "phi integrates to each generator's target (random whole turns from the seed)", kNoParams,
+           MeshRequirement::Closed, nullptr, connectionGenerators, nullptr});
+DEC_CHECK({"ch08_connection_field", "ch08.connection",
+           "the transported unit field is consistent across every dual edge (a trivial connection)", kNoParams,
+           MeshRequirement::Closed, nullptr, connectionField, nullptr});
+DEC_CHECK({"ch08_connection_smoothest", "ch08.connection",
+           "phi has no part in the null space of d0^T (the smoothest trivial connection)", kNoParams,
+           MeshRequirement::Closed, nullptr, connectionSmoothest, nullptr});
+DEC_CHECK({"ch08_connection_no_refactor", "ch08.connection",
+           "compute() reuses the factored Laplacian: no new factorization", kNoParams, MeshRequirement::Closed, nullptr,
+           connectionNoRefactor, nullptr});
 
 }  // namespace dec::grader

@@ -25,12 +25,18 @@ template <class T>
 SparseMatrix<T> buildOperator(const Mesh& mesh, const std::string& name)
 {
     SparseMatrix<T> A;
-    if (name == "d0") ExteriorDerivative0Form<T>::build(mesh, A);
-    else if (name == "d1") ExteriorDerivative1Form<T>::build(mesh, A);
-    else if (name == "star0") HodgeStar0Form<T>::build(mesh, A);
-    else if (name == "star1") HodgeStar1Form<T>::build(mesh, A);
-    else if (name == "star2") HodgeStar2Form<T>::build(mesh, A);
-    else throw std::invalid_argument("unknown DEC operator '" + name + "' (d0, d1, star0, star1, star2)");
+    if (name == "d0")
+        ExteriorDerivative0Form<T>::build(mesh, A);
+    else if (name == "d1")
+        ExteriorDerivative1Form<T>::build(mesh, A);
+    else if (name == "star0")
+        HodgeStar0Form<T>::build(mesh, A);
+    else if (name == "star1")
+        HodgeStar1Form<T>::build(mesh, A);
+    else if (name == "star2")
+        HodgeStar2Form<T>::build(mesh, A);
+    else
+        throw std::invalid_argument("unknown DEC operator '" + name + "' (d0, d1, star0, star1, star2)");
     return A;
 }
 
@@ -68,17 +74,24 @@ std::vector<int> parents(const std::vector<HalfEdge>& p)
 }  // namespace
 
 // The named operators of the generic matrix-expression check, real-valued.
-DEC_OPERATOR("d0", [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "d0")); });
-DEC_OPERATOR("d1", [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "d1")); });
-DEC_OPERATOR("star0", [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star0")); });
-DEC_OPERATOR("star1", [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star1")); });
-DEC_OPERATOR("star2", [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star2")); });
+DEC_OPERATOR("d0",
+             [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "d0")); });
+DEC_OPERATOR("d1",
+             [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "d1")); });
+DEC_OPERATOR("star0",
+             [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star0")); });
+DEC_OPERATOR("star1",
+             [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star1")); });
+DEC_OPERATOR("star2",
+             [](TaskContext& t, const std::string& name) { t.out.put(name, buildOperator<double>(t.mesh, "star2")); });
 
 // One operator, params {"operator": "d0" ..., "complex": bool}, as "A".
 DEC_RUNNER_TASK("ch08.operator", [](TaskContext& t) {
     const std::string name = t.params.value("operator", std::string());
-    if (t.params.value("complex", false)) t.out.put("A", buildOperator<Complex>(t.mesh, name));
-    else t.out.put("A", buildOperator<double>(t.mesh, name));
+    if (t.params.value("complex", false))
+        t.out.put("A", buildOperator<Complex>(t.mesh, name));
+    else
+        t.out.put("A", buildOperator<double>(t.mesh, name));
 });
 
 // Hodge decomposition of the seed's random 1-form: alpha, beta, gamma and the factorizations each
@@ -86,11 +99,14 @@ DEC_RUNNER_TASK("ch08.operator", [](TaskContext& t) {
 DEC_RUNNER_TASK("ch08.hodge", [](TaskContext& t) {
     const HodgeDecomposition hodge(t.mesh);
     const DenseVector<double> omega = grader::ch08::randomOneForm(t.mesh, t.seed);
-    const long c0 = SparseFactor<double>::factorizationCount(Kind::Cholesky), l0 = SparseFactor<double>::factorizationCount(Kind::LU);
+    const long c0 = SparseFactor<double>::factorizationCount(Kind::Cholesky),
+               l0 = SparseFactor<double>::factorizationCount(Kind::LU);
     const DenseVector<double> alpha = hodge.computeZeroFormPotential(omega);
-    const long c1 = SparseFactor<double>::factorizationCount(Kind::Cholesky), l1 = SparseFactor<double>::factorizationCount(Kind::LU);
+    const long c1 = SparseFactor<double>::factorizationCount(Kind::Cholesky),
+               l1 = SparseFactor<double>::factorizationCount(Kind::LU);
     const DenseVector<double> beta = hodge.computeTwoFormPotential(omega);
-    const long c2 = SparseFactor<double>::factorizationCount(Kind::Cholesky), l2 = SparseFactor<double>::factorizationCount(Kind::LU);
+    const long c2 = SparseFactor<double>::factorizationCount(Kind::Cholesky),
+               l2 = SparseFactor<double>::factorizationCount(Kind::LU);
     const DenseVector<double> gamma = hodge.extractHarmonicPart(omega, alpha, beta);
     t.out.put("alpha", DenseMatrix<double>(alpha));
     t.out.put("beta", DenseMatrix<double>(beta));
@@ -131,7 +147,8 @@ DEC_RUNNER_TASK("ch08.harmonic", [](TaskContext& t) {
     std::vector<DenseVector<double>> bases;
     const long before = SparseFactor<double>::factorizationCount();
     hb.build(tc.generators, bases);
-    t.out.put("factorizations", std::vector<int>{int(SparseFactor<double>::factorizationCount() - before), hb.laplacian.empty() ? 0 : 1});
+    t.out.put("factorizations",
+              std::vector<int>{int(SparseFactor<double>::factorizationCount() - before), hb.laplacian.empty() ? 0 : 1});
     putLoops(t, tc.generators);
     putForms(t, "bases", bases);
 });
@@ -156,7 +173,8 @@ DEC_RUNNER_TASK("ch08.period", [](TaskContext& t) {
 DEC_RUNNER_TASK("ch08.connection", [](TaskContext& t) {
     Connection c(t.mesh);
     const std::vector<int> turns = grader::ch08::randomGeneratorTurns(c.generators().size(), t.seed);
-    for (std::size_t i = 0; i < turns.size(); ++i) c.generatorTargets[i] = levicivitaHolonomy(c.generators()[i]) + 2.0 * PI * turns[i];
+    for (std::size_t i = 0; i < turns.size(); ++i)
+        c.generatorTargets[i] = levicivitaHolonomy(c.generators()[i]) + 2.0 * PI * turns[i];
     const VertexData<int> k = grader::ch08::randomSingularities(t.mesh, t.seed);
     DenseVector<double> angles;
     const long before = SparseFactor<double>::factorizationCount();

@@ -20,7 +20,8 @@ DenseVector<double> HodgeDecomposition::computeTwoFormPotential(const DenseVecto
     return star2Inverse * betaTilde;
 }
 
-DenseVector<double> HodgeDecomposition::extractHarmonicPart(const DenseVector<double>& omega, const DenseVector<double>& alpha,
+DenseVector<double> HodgeDecomposition::extractHarmonicPart(const DenseVector<double>& omega,
+                                                            const DenseVector<double>& alpha,
                                                             const DenseVector<double>& beta) const
 {
     return omega - exactPart(alpha) - coexactPart(beta);

@@ -68,7 +68,7 @@ void TreeCotree::buildCycles()
         if (inPrimalTree(e) || inDualTree(e)) continue;
         const HalfEdge cross = e.halfedge();
         Face up = cross.face(), down = cross.flip().face();
-        DualLoop climb{cross};   // from `down` into `up`, then up the tree
+        DualLoop climb{cross};          // from `down` into `up`, then up the tree
         std::vector<HalfEdge> descent;  // steps into `down` from above, collected bottom-up
         int du = depthOf(up), dd = depthOf(down);
         while (up != down) {

@@ -8,7 +8,8 @@ void Connection::buildPeriodMatrix()
     periodMatrix = DenseMatrix<double>::Zero(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j)
-            periodMatrix(i, j) = integrate(generators()[static_cast<std::size_t>(i)], dualBases[static_cast<std::size_t>(j)]);
+            periodMatrix(i, j) =
+                integrate(generators()[static_cast<std::size_t>(i)], dualBases[static_cast<std::size_t>(j)]);
 }
 
 }  // namespace dec

@@ -15,7 +15,8 @@ void Connection::compute(const VertexData<int>& singularity, DenseVector<double>
     if (n == 0) return;
     DenseVector<double> rhs(n);
     for (Eigen::Index i = 0; i < n; ++i)
-        rhs[i] = generatorTargets[static_cast<std::size_t>(i)] - integrate(generators()[static_cast<std::size_t>(i)], angles);
+        rhs[i] = generatorTargets[static_cast<std::size_t>(i)] -
+                 integrate(generators()[static_cast<std::size_t>(i)], angles);
     const DenseVector<double> z = periodMatrix.partialPivLu().solve(rhs);
     for (Eigen::Index j = 0; j < n; ++j) angles += z[j] * dualBases[static_cast<std::size_t>(j)];
 }

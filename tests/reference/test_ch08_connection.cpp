@@ -85,7 +85,8 @@ void checkConnection(const Mesh& m, const Connection& c, const VertexData<int>& 
     }
     for (Edge e : m.edges()) {
         const HalfEdge h = e.halfedge();
-        const double transported = angleInFace(h.flip().face(), u[h.flip().face()]) + transportAngle(e) - phi[e.index()];
+        const double transported =
+            angleInFace(h.flip().face(), u[h.flip().face()]) + transportAngle(e) - phi[e.index()];
         INFO("edge " << e.index());
         CHECK(std::abs(wrapAngle(angleInFace(h.face(), u[h.face()]) - transported)) < 1e-8);
     }
@@ -106,7 +107,8 @@ TEST_CASE("totalGaussCurvature: angle defects of the corner tetrahedron", "[ch08
 {
     const Mesh m = test::cornerTetrahedron();
     CHECK(m.vertex(0).totalGaussCurvature() == Approx(2.0 * PI - 1.5 * PI).epsilon(1e-14));
-    for (int v = 1; v < 4; ++v) CHECK(m.vertex(v).totalGaussCurvature() == Approx(2.0 * PI - (PI / 4 + PI / 4 + PI / 3)).epsilon(1e-14));
+    for (int v = 1; v < 4; ++v)
+        CHECK(m.vertex(v).totalGaussCurvature() == Approx(2.0 * PI - (PI / 4 + PI / 4 + PI / 3)).epsilon(1e-14));
     // A flat disk: interior vertices have no defect; the boundary turns by 2 pi in total.
     const Mesh disk = generate::disk(4);
     for (Vertex v : disk.vertices())
@@ -134,8 +136,9 @@ TEST_CASE("period matrix: integrals of the harmonic dual forms along the generat
         REQUIRE(c.periodMatrix.cols() == n);
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
-                CHECK(c.periodMatrix(i, j) ==
-                      Approx(integrate(c.generators()[static_cast<std::size_t>(i)], c.dualBases[static_cast<std::size_t>(j)])).margin(1e-12));
+                CHECK(c.periodMatrix(i, j) == Approx(integrate(c.generators()[static_cast<std::size_t>(i)],
+                                                               c.dualBases[static_cast<std::size_t>(j)]))
+                                                  .margin(1e-12));
         const Eigen::JacobiSVD<DenseMatrix<double>> svd(c.periodMatrix);
         CHECK(svd.singularValues().minCoeff() > 1e-3 * svd.singularValues().maxCoeff());
     }
@@ -150,7 +153,9 @@ TEST_CASE("period matrix is the star1 Gram matrix of the harmonic bases", "[ch08
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
             CHECK(c.periodMatrix(i, j) ==
-                  Approx(c.bases[static_cast<std::size_t>(i)].dot(c.dualBases[static_cast<std::size_t>(j)])).epsilon(1e-9).margin(1e-12));
+                  Approx(c.bases[static_cast<std::size_t>(i)].dot(c.dualBases[static_cast<std::size_t>(j)]))
+                      .epsilon(1e-9)
+                      .margin(1e-12));
 }
 
 TEST_CASE("trivial connection on a sphere with two +1 singularities", "[ch08][connection]")
@@ -198,7 +203,8 @@ TEST_CASE("trivial connection honours changed generator targets", "[ch08][connec
 {
     const Mesh m = test::holedPlate(2, 2);
     Connection c(m);
-    for (std::size_t i = 0; i < c.generatorTargets.size(); ++i) c.generatorTargets[i] += 2.0 * PI * (i % 2 == 0 ? 1 : -1);
+    for (std::size_t i = 0; i < c.generatorTargets.size(); ++i)
+        c.generatorTargets[i] += 2.0 * PI * (i % 2 == 0 ? 1 : -1);
     checkConnection(m, c, randomSingularities(m, 3, 0));
 }
 

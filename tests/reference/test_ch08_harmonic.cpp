@@ -54,7 +54,8 @@ void checkHarmonicBases(const Mesh& m, int genus)
     // Well conditioned Gram matrix in the star1 inner product: a basis, not nearly dependent forms.
     DenseMatrix<double> gram(2 * genus, 2 * genus);
     for (int i = 0; i < 2 * genus; ++i)
-        for (int j = 0; j < 2 * genus; ++j) gram(i, j) = bases[static_cast<std::size_t>(i)].dot(hb.star1 * bases[static_cast<std::size_t>(j)]);
+        for (int j = 0; j < 2 * genus; ++j)
+            gram(i, j) = bases[static_cast<std::size_t>(i)].dot(hb.star1 * bases[static_cast<std::size_t>(j)]);
     const Eigen::SelfAdjointEigenSolver<DenseMatrix<double>> eig(gram);
     CHECK(eig.eigenvalues().minCoeff() > 0.0);
     CHECK(eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff() < 1e4);
@@ -74,10 +75,7 @@ TEST_CASE("harmonic bases of a sphere: none, and the Laplacian is still factored
     checkHarmonicBases(generate::icosphere(3), 0);
 }
 
-TEST_CASE("harmonic bases of a torus", "[ch08][harmonic]")
-{
-    checkHarmonicBases(generate::torus(2.0, 0.7, 24, 12), 1);
-}
+TEST_CASE("harmonic bases of a torus", "[ch08][harmonic]") { checkHarmonicBases(generate::torus(2.0, 0.7, 24, 12), 1); }
 
 TEST_CASE("harmonic bases of genus 2 and 3 surfaces", "[ch08][harmonic]")
 {

@@ -20,7 +20,8 @@ DenseVector<double> mixedField(const Mesh& m, const HodgeDecomposition& h)
 {
     DenseVector<double> f(m.nVertices()), g(m.nFaces()), r(m.nEdges());
     for (Vertex v : m.vertices()) f[v.index()] = std::cos(1.7 * v.position().x()) + v.position().y() * v.position().z();
-    for (Face face : m.faces()) g[face.index()] = face.area() * (std::sin(2.0 * face.centroid().z()) + face.centroid().x());
+    for (Face face : m.faces())
+        g[face.index()] = face.area() * (std::sin(2.0 * face.centroid().z()) + face.centroid().x());
     for (Edge e : m.edges()) {
         const Vector3 mid = 0.5 * (e.halfedge().vertex().position() + e.halfedge().tipVertex().position());
         r[e.index()] = Vector3(-mid.y(), mid.x(), 0.3 * mid.x()).dot(e.halfedge().vector());
@@ -41,7 +42,10 @@ Parts decompose(const HodgeDecomposition& h, const DenseVector<double>& omega)
     return {h.exactPart(alpha), h.coexactPart(beta), h.extractHarmonicPart(omega, alpha, beta)};
 }
 
-double inner(const HodgeDecomposition& h, const DenseVector<double>& a, const DenseVector<double>& b) { return a.dot(h.star1 * b); }
+double inner(const HodgeDecomposition& h, const DenseVector<double>& a, const DenseVector<double>& b)
+{
+    return a.dot(h.star1 * b);
+}
 // The same with |star1|: a positive scale even where star1 has negative entries (obtuse meshes).
 double absInner(const HodgeDecomposition& h, const DenseVector<double>& a, const DenseVector<double>& b)
 {
@@ -69,8 +73,10 @@ void checkDecomposition(const Mesh& m, bool expectHarmonic)
     // Each part is a real share of the field; the harmonic one vanishes without topology.
     CHECK(absInner(h, p.exact, p.exact) > 1e-3 * energy);
     CHECK(absInner(h, p.coexact, p.coexact) > 1e-3 * energy);
-    if (expectHarmonic) CHECK(absInner(h, p.harmonic, p.harmonic) > 1e-3 * energy);
-    else CHECK(absInner(h, p.harmonic, p.harmonic) <= 1e-18 * energy);
+    if (expectHarmonic)
+        CHECK(absInner(h, p.harmonic, p.harmonic) > 1e-3 * energy);
+    else
+        CHECK(absInner(h, p.harmonic, p.harmonic) <= 1e-18 * energy);
 }
 
 }  // namespace
@@ -147,7 +153,8 @@ TEST_CASE("Hodge decomposition: Cholesky for the 0-form potential, LU for the 2-
     const HodgeDecomposition h(m);
     const DenseVector<double> omega = mixedField(m, h);
     using Kind = SparseFactor<double>::Kind;
-    long cholesky = SparseFactor<double>::factorizationCount(Kind::Cholesky), lu = SparseFactor<double>::factorizationCount(Kind::LU);
+    long cholesky = SparseFactor<double>::factorizationCount(Kind::Cholesky),
+         lu = SparseFactor<double>::factorizationCount(Kind::LU);
     h.computeZeroFormPotential(omega);
     CHECK(SparseFactor<double>::factorizationCount(Kind::Cholesky) - cholesky == 1);
     CHECK(SparseFactor<double>::factorizationCount(Kind::LU) - lu == 0);
@@ -167,6 +174,7 @@ TEST_CASE("HodgeDecomposition names an edge whose star1 is zero", "[ch08][hodge]
 
 TEST_CASE("HodgeDecomposition refuses a mesh with a zero-area face", "[ch08][hodge]")
 {
-    const Mesh m({Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(2, 0, 0), Vector3(1, 1, 0)}, {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}});
+    const Mesh m({Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(2, 0, 0), Vector3(1, 1, 0)},
+                 {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}});
     CHECK_THROWS_AS(HodgeDecomposition(m), LinearAlgebraError);
 }

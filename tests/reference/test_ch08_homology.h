@@ -46,7 +46,9 @@ inline std::vector<PrimalLoop> primalHomologyBasis(const Mesh& m)
         vertices.pop();
         for (HalfEdge h : v.outgoing()) {
             const Vertex w = h.tipVertex();
-            if (depth[static_cast<std::size_t>(w.index())] >= 0 || crossedByDualTree[static_cast<std::size_t>(h.edge().index())]) continue;
+            if (depth[static_cast<std::size_t>(w.index())] >= 0 ||
+                crossedByDualTree[static_cast<std::size_t>(h.edge().index())])
+                continue;
             depth[static_cast<std::size_t>(w.index())] = depth[static_cast<std::size_t>(v.index())] + 1;
             parent[static_cast<std::size_t>(w.index())] = h;
             vertices.push(w);
@@ -54,7 +56,8 @@ inline std::vector<PrimalLoop> primalHomologyBasis(const Mesh& m)
     }
     auto inTree = [&](Edge e) {
         const HalfEdge h = e.halfedge();
-        return parent[static_cast<std::size_t>(h.tipVertex().index())] == h || parent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
+        return parent[static_cast<std::size_t>(h.tipVertex().index())] == h ||
+               parent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
     };
     std::vector<PrimalLoop> loops;
     for (Edge e : m.edges()) {
@@ -92,12 +95,14 @@ inline double intersectionNumber(const PrimalLoop& primal, const DualLoop& dual,
     return sum;
 }
 
-inline DenseMatrix<double> intersectionMatrix(const std::vector<PrimalLoop>& primal, const std::vector<DualLoop>& dual, int nEdges)
+inline DenseMatrix<double> intersectionMatrix(const std::vector<PrimalLoop>& primal, const std::vector<DualLoop>& dual,
+                                              int nEdges)
 {
     DenseMatrix<double> M(static_cast<Eigen::Index>(primal.size()), static_cast<Eigen::Index>(dual.size()));
     for (std::size_t i = 0; i < primal.size(); ++i)
         for (std::size_t j = 0; j < dual.size(); ++j)
-            M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = intersectionNumber(primal[i], dual[j], nEdges);
+            M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+                intersectionNumber(primal[i], dual[j], nEdges);
     return M;
 }
 

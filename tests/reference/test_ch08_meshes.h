@@ -78,7 +78,8 @@ inline Mesh twistedTorus(double R, double r, int nu, int nv)
         const double v = 2.0 * PI * j / nv;
         for (int i = 0; i < nu; ++i) {
             const double u = 2.0 * PI * (i + 0.5 * j) / nu;
-            positions.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+            positions.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                                   r * std::sin(v));
         }
     }
     // Going once around the tube (j -> j + nv) turns by nv/2 steps.
@@ -104,9 +105,6 @@ inline Mesh cornerTetrahedron()
 }
 
 // A single 3-4-5 right triangle: P0 = (0,0,0) (right angle), P1 = (3,0,0), P2 = (0,4,0).
-inline Mesh triangle345()
-{
-    return Mesh({Vector3(0, 0, 0), Vector3(3, 0, 0), Vector3(0, 4, 0)}, {{0, 1, 2}});
-}
+inline Mesh triangle345() { return Mesh({Vector3(0, 0, 0), Vector3(3, 0, 0), Vector3(0, 4, 0)}, {{0, 1, 2}}); }
 
 }  // namespace dec::test

@@ -32,7 +32,8 @@ int edgeBetween(const Mesh& m, int a, int b)
 {
     for (Edge e : m.edges()) {
         const HalfEdge h = e.halfedge();
-        if ((h.vertex().index() == a && h.tipVertex().index() == b) || (h.vertex().index() == b && h.tipVertex().index() == a))
+        if ((h.vertex().index() == a && h.tipVertex().index() == b) ||
+            (h.vertex().index() == b && h.tipVertex().index() == a))
             return e.index();
     }
     return -1;
@@ -90,7 +91,8 @@ TEST_CASE("d1: row f is +1 at edges whose halfedge 2e lies in f, -1 at those who
         CHECK(d1.nonZeros() == 3 * m.nFaces());
         for (Face f : m.faces()) {
             CHECK(rowCount(d1, f.index()) == 3);
-            for (HalfEdge h : f.halfedges()) CHECK(at(d1, f.index(), h.edge().index()) == (h.index() % 2 == 0 ? 1.0 : -1.0));
+            for (HalfEdge h : f.halfedges())
+                CHECK(at(d1, f.index(), h.edge().index()) == (h.index() % 2 == 0 ? 1.0 : -1.0));
         }
     }
 }
@@ -105,7 +107,8 @@ TEST_CASE("d0 of a function is its difference along each edge; d1 of a 1-form it
     for (Vertex v : m.vertices()) f[v.index()] = std::sin(v.position().x()) + 3.0 * v.position().z();
     const DenseVector<double> df = d0 * f;
     for (Edge e : m.edges())
-        CHECK(df[e.index()] == Approx(f[e.halfedge().tipVertex().index()] - f[e.halfedge().vertex().index()]).margin(1e-14));
+        CHECK(df[e.index()] ==
+              Approx(f[e.halfedge().tipVertex().index()] - f[e.halfedge().vertex().index()]).margin(1e-14));
     // A 1-form equal to 1 on a single edge circulates +1 around the face of its halfedge 2e.
     DenseVector<double> w = DenseVector<double>::Zero(m.nEdges());
     const Edge e = m.edge(17);
@@ -173,7 +176,8 @@ TEST_CASE("star1 on an interior edge of a sphere: (cot a + cot b)/2 from the geo
         return u.dot(w) / u.cross(w).norm();
     };
     for (Edge e : m.edges())
-        CHECK(at(s1, e.index(), e.index()) == Approx(0.5 * (cotOpposite(e.halfedge()) + cotOpposite(e.halfedge().flip()))).epsilon(1e-12));
+        CHECK(at(s1, e.index(), e.index()) ==
+              Approx(0.5 * (cotOpposite(e.halfedge()) + cotOpposite(e.halfedge().flip()))).epsilon(1e-12));
 }
 
 TEST_CASE("complex operators have the real operators' entries and no imaginary part", "[ch08][dec]")

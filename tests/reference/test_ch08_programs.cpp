@@ -127,7 +127,8 @@ TEST_CASE("dec hodge writes one row per edge whose parts add up to omega", "[ch0
     }
     const Run bad = runDec("hodge " + mesh + " --field " + field + " -o " + out);
     CHECK(bad.status == 1);
-    CHECK_THAT(bad.output, Catch::Contains(std::to_string(m.nEdges() - 1) + " values, but the mesh has " + std::to_string(m.nEdges()) + " edges"));
+    CHECK_THAT(bad.output, Catch::Contains(std::to_string(m.nEdges() - 1) + " values, but the mesh has " +
+                                           std::to_string(m.nEdges()) + " edges"));
 }
 
 TEST_CASE("dec generators and dec harmonic on a genus-2 surface", "[ch08][programs]")

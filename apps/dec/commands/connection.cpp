@@ -26,7 +26,8 @@ void parseSingularity(const std::string& text, const dec::Mesh& mesh, dec::Verte
     const long index = dec::cli::parseInteger(text.substr(colon + 1), "--singularity index");
     if (vertex < 0 || vertex >= mesh.nVertices())
         throw dec::cli::UsageError("--singularity " + text + ": vertex " + std::to_string(vertex) +
-                                   " does not exist (the mesh has vertices 0.." + std::to_string(mesh.nVertices() - 1) + ")");
+                                   " does not exist (the mesh has vertices 0.." + std::to_string(mesh.nVertices() - 1) +
+                                   ")");
     if (given[static_cast<std::size_t>(vertex)])
         throw dec::cli::UsageError("--singularity " + text + ": vertex " + std::to_string(vertex) + " is given twice");
     given[static_cast<std::size_t>(vertex)] = 1;
@@ -74,7 +75,8 @@ int run(const std::vector<std::string>& argv)
     const dec::DenseVector<double> curvature = connection.harmonicBases.d0.transpose() * angles;
     double cellError = 0.0;
     for (dec::Vertex v : mesh.vertices())
-        cellError = std::max(cellError, std::abs(curvature[v.index()] + connection.gaussCurvature[v] - 2.0 * dec::PI * singularity[v]));
+        cellError = std::max(
+            cellError, std::abs(curvature[v.index()] + connection.gaussCurvature[v] - 2.0 * dec::PI * singularity[v]));
     double generatorError = 0.0;
     for (std::size_t i = 0; i < connection.generators().size(); ++i)
         generatorError = std::max(generatorError, std::abs(dec::integrate(connection.generators()[i], angles) -
@@ -86,10 +88,8 @@ int run(const std::vector<std::string>& argv)
     nlohmann::json faceVectors = nlohmann::json::array();
     for (dec::Face f : mesh.faces()) faceVectors.push_back({directions[f].x(), directions[f].y(), directions[f].z()});
     const std::vector<double> angleList(angles.data(), angles.data() + angles.size());
-    const nlohmann::json document = {{"mesh", path},
-                                      {"singularities", singular},
-                                      {"directions", faceVectors},
-                                      {"angles", angleList}};
+    const nlohmann::json document = {
+        {"mesh", path}, {"singularities", singular}, {"directions", faceVectors}, {"angles", angleList}};
     std::ofstream file(out);
     if (!file) throw std::runtime_error(out + ": cannot open for writing");
     file << document.dump() << '\n';

@@ -32,15 +32,15 @@ int run(const std::vector<std::string>& argv)
         loops.push_back({{"faces", dec::loopFaces(loop)}, {"halfedges", halfedges}});
     }
     const nlohmann::json document = {{"mesh", path},
-                                      {"genus", mesh.genus()},
-                                      {"euler_characteristic", mesh.eulerCharacteristic()},
-                                      {"generators", loops}};
+                                     {"genus", mesh.genus()},
+                                     {"euler_characteristic", mesh.eulerCharacteristic()},
+                                     {"generators", loops}};
     std::ofstream file(out);
     if (!file) throw std::runtime_error(out + ": cannot open for writing");
     file << document.dump(1) << '\n';
     if (!file) throw std::runtime_error(out + ": write failed");
-    std::cout << "genus " << mesh.genus() << ": " << treeCotree.generators.size() << " generators (2g = " << 2 * mesh.genus()
-              << ") written to " << out << '\n';
+    std::cout << "genus " << mesh.genus() << ": " << treeCotree.generators.size()
+              << " generators (2g = " << 2 * mesh.genus() << ") written to " << out << '\n';
     for (std::size_t i = 0; i < treeCotree.generators.size(); ++i)
         std::cout << "  generator " << i << ": " << treeCotree.generators[i].size() << " faces\n";
     return 0;

@@ -44,8 +44,8 @@ int run(const std::vector<std::string>& argv)
               << std::setprecision(3);
     for (std::size_t j = 0; j < bases.size(); ++j) {
         std::cout << "  gamma" << j << ": star1 norm " << std::sqrt(bases[j].dot(harmonic.star1 * bases[j]))
-                  << ", integral along its generator " << dec::integrate(treeCotree.generators[j], harmonic.star1 * bases[j])
-                  << '\n';
+                  << ", integral along its generator "
+                  << dec::integrate(treeCotree.generators[j], harmonic.star1 * bases[j]) << '\n';
     }
     return 0;
 }

@@ -120,7 +120,8 @@ int run(const std::vector<std::string>& argv)
     std::cout << std::setprecision(6) << "wrote " << out << " (" << mesh.nEdges() << " edges)\n"
               << "energies a^T star1 a: omega " << energy(hodge, omega) << ", exact " << energy(hodge, exact)
               << ", coexact " << energy(hodge, coexact) << ", harmonic " << energy(hodge, gamma) << '\n'
-              << "reconstruction max |omega - parts| = " << (omega - exact - coexact - gamma).cwiseAbs().maxCoeff() << '\n'
+              << "reconstruction max |omega - parts| = " << (omega - exact - coexact - gamma).cwiseAbs().maxCoeff()
+              << '\n'
               << "star1 inner products / omega's energy: <exact,coexact> " << exact.dot(hodge.star1 * coexact) / scale
               << ", <exact,harmonic> " << exact.dot(hodge.star1 * gamma) / scale << ", <coexact,harmonic> "
               << coexact.dot(hodge.star1 * gamma) / scale << '\n';

@@ -34,11 +34,12 @@ int run(const std::vector<std::string>& argv)
         const char* name;
         const dec::SparseMatrix<double>& matrix;
         const char* what;
-    } outputs[] = {{"d0", d0, "d0: |E|x|V| exterior derivative on 0-forms (row e: -1 at the tail, +1 at the tip of edge e)"},
-                   {"d1", d1, "d1: |F|x|E| exterior derivative on 1-forms (row f: +1/-1 as halfedge 2e/2e+1 lies in f)"},
-                   {"star0", star0, "star0: |V|x|V| diagonal, barycentric dual areas"},
-                   {"star1", star1, "star1: |E|x|E| diagonal, cotan weights (cot a + cot b)/2"},
-                   {"star2", star2, "star2: |F|x|F| diagonal, 1/face area"}};
+    } outputs[] = {
+        {"d0", d0, "d0: |E|x|V| exterior derivative on 0-forms (row e: -1 at the tail, +1 at the tip of edge e)"},
+        {"d1", d1, "d1: |F|x|E| exterior derivative on 1-forms (row f: +1/-1 as halfedge 2e/2e+1 lies in f)"},
+        {"star0", star0, "star0: |V|x|V| diagonal, barycentric dual areas"},
+        {"star1", star1, "star1: |E|x|E| diagonal, cotan weights (cot a + cot b)/2"},
+        {"star2", star2, "star2: |F|x|F| diagonal, 1/face area"}};
     for (const auto& o : outputs) {
         const std::string file = dir + "/" + o.name + ".mtx";
         dec::cli::writeMatrixMarket(o.matrix, file, std::string(o.what) + "; mesh " + path);

@@ -74,7 +74,8 @@ inline void requireValidSingularities(const Mesh& mesh, const VertexData<int>& s
 }
 
 inline Connection::Connection(const Mesh& mesh_)
-    : mesh(mesh_), treeCotree(mesh_), harmonicBases(mesh_), gaussCurvature(static_cast<std::size_t>(mesh_.nVertices()), 0.0)
+    : mesh(mesh_), treeCotree(mesh_), harmonicBases(mesh_),
+      gaussCurvature(static_cast<std::size_t>(mesh_.nVertices()), 0.0)
 {
     treeCotree.build();
     harmonicBases.build(treeCotree.generators, bases);

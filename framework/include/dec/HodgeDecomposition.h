@@ -39,7 +39,10 @@ public:
     // The exact part d alpha = d0 alpha.
     DenseVector<double> exactPart(const DenseVector<double>& alpha) const { return d0 * alpha; }
     // The coexact part delta beta = star1^-1 d1^T star2 beta.
-    DenseVector<double> coexactPart(const DenseVector<double>& beta) const { return star1Inverse * (d1.transpose() * (star2 * beta)); }
+    DenseVector<double> coexactPart(const DenseVector<double>& beta) const
+    {
+        return star1Inverse * (d1.transpose() * (star2 * beta));
+    }
 
     const Mesh& mesh;
     SparseMatrix<double> d0, d1, star0, star1, star2;
@@ -73,8 +76,8 @@ inline HodgeDecomposition::HodgeDecomposition(const Mesh& mesh_) : mesh(mesh_)
     HodgeStar0Form<double>::build(mesh, star0);
     HodgeStar1Form<double>::build(mesh, star1);
     HodgeStar2Form<double>::build(mesh, star2);
-    star1Inverse = detail::invertDiagonal(star1, "star1", "edge",
-                                          "the angles opposite it sum to pi, or a face is degenerate");
+    star1Inverse =
+        detail::invertDiagonal(star1, "star1", "edge", "the angles opposite it sum to pi, or a face is degenerate");
     star2Inverse = detail::invertDiagonal(star2, "star2", "face", "a face has zero area");
 }
 

@@ -43,8 +43,7 @@ public:
 };
 
 inline TreeCotree::TreeCotree(const Mesh& mesh_)
-    : mesh(mesh_),
-      primalParent(static_cast<std::size_t>(mesh_.nVertices())),
+    : mesh(mesh_), primalParent(static_cast<std::size_t>(mesh_.nVertices())),
       dualParent(static_cast<std::size_t>(mesh_.nFaces()))
 {
     if (!mesh.isClosed())
