@@ -19,6 +19,7 @@ DenseVector<double> HodgeDecomposition::computeZeroFormPotential(const DenseVect
 //   d1 star1^-1 d1^T betaTilde = d1 omega   for betaTilde = star2 beta,  then  beta = star2^-1 betaTilde.
 // star1 may have negative entries on obtuse meshes, so the matrix need not be definite: solve by LU
 // (solveSquare). On a closed surface it has the constants in its kernel too: pinFaceConstants.
+// The diagonal inverses are members as well: star1Inverse, star2Inverse.
 DenseVector<double> HodgeDecomposition::computeTwoFormPotential(const DenseVector<double>& /*omega*/) const
 {
     // TODO(Coding 16)
