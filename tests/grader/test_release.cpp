@@ -81,7 +81,8 @@ TEST_CASE("a spec for students keeps exactly the visible tests and everything el
     CHECK(spec.tests[1].points == 2.0);  // from the kept defaults
     CHECK(spec.tests[1].params["pattern"] == "diagonal");
     CHECK(spec.tests[1].hint == "diagonal");
-    CHECK(occurrences(text, "\n    { \"id\"") == 2);  // one test per line
+    CHECK(text == nlohmann::ordered_json::parse(text).dump(2) + "\n");  // indented like the shipped specs
+    CHECK(text.find("\"title\": \"Visibility\",\n  \"defaults\"") != std::string::npos);  // keys keep their order
     std::remove(path.c_str());
     std::remove(released.c_str());
 }
