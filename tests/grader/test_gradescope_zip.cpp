@@ -87,7 +87,7 @@ TEST_CASE("the Gradescope zip builds in a fake /autograder and grades submission
     }
 
     const CommandRun setup = runCommand("cd " + root + "/source && " + env +
-                                        "DEC_AUTOGRADER_CMAKE_ARGS='-DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1' bash setup.sh");
+                                        "DEC_AUTOGRADER_CMAKE_ARGS='-DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0' bash setup.sh");
     INFO(setup.output);
     REQUIRE(setup.exitStatus == 0);
     struct stat solutions {};
