@@ -154,10 +154,11 @@ std::atomic<bool>& Judge::interrupted()
 
 Judge::Judge(JudgeOptions options, const MeshCatalog& meshes) : options_(std::move(options)), meshes_(meshes)
 {
-    std::ifstream in(options_.binDir + "/grader-units.json");
+    // grader/exercise-units.json maps exercise labels to units (scripts/update-exercise-units).
+    std::ifstream in(options_.root + "/grader/exercise-units.json");
     const nlohmann::json table = nlohmann::json::parse(in, nullptr, false);
-    if (table.is_array())
-        for (const auto& u : table) units_.emplace_back(u.value("id", ""), u.value("labels", std::vector<std::string>{}));
+    if (table.is_object() && table.contains("units") && table["units"].is_array())
+        for (const auto& u : table["units"]) units_.emplace_back(u.value("id", ""), u.value("labels", std::vector<std::string>{}));
     makeDirectory(options_.workDir);
 }
 
