@@ -57,7 +57,11 @@ struct Viewer::Impl final : WindowInput {
         redraw = true;
     }
 
-    Viewport mainViewport(int w, int h) const { return scene.planePositions.empty() ? Viewport{0, 0, w, h} : Viewport{0, 0, w / 2, h}; }
+    bool planeShown() const { return !scene.planePositions.empty(); }
+    bool surfaceShown() const { return !(planeShown() && scene.planeAlone); }
+    // The 3D view: the whole frame, its left half beside a flat view, or (flat view alone) the
+    // whole frame again, only for fitting the camera.
+    Viewport mainViewport(int w, int h) const { return planeShown() && !scene.planeAlone ? Viewport{0, 0, w / 2, h} : Viewport{0, 0, w, h}; }
     // Window frames skip multisampling on software renderers, to stay interactive; images never do.
     void drawFrame(int width, int height, bool forWindow);
     void drawOverlay(int width, int height);
@@ -195,10 +199,14 @@ void Viewer::Impl::drawFrame(int width, int height, bool forWindow)
         sceneDirty = false;
     }
     renderer->beginFrame(width, height, !(forWindow && renderer->softwareRenderer()));
-    renderer->drawSurface(camera, main, display);
-    if (!scene.planePositions.empty()) {
-        renderer->drawPlane({main.width, 0, width - main.width, height}, display);
-        renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height), {0.6f, 0.6f, 0.6f, 1.0f});
+    if (!surfaceShown()) {
+        renderer->drawPlane({0, 0, width, height}, display);
+    } else {
+        renderer->drawSurface(camera, main, display);
+        if (planeShown()) {
+            renderer->drawPlane({main.width, 0, width - main.width, height}, display);
+            renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height), {0.6f, 0.6f, 0.6f, 1.0f});
+        }
     }
     drawOverlay(width, height);
 }
@@ -368,6 +376,7 @@ void Viewer::Impl::scroll(double dy)
 
 void Viewer::Impl::click(double x, double y, bool shift)
 {
+    if (!surfaceShown()) return;
     const double ratio = window->pixelRatio();
     const Viewport main = mainViewport(window->framebufferWidth(), window->framebufferHeight());
     const double px = x * ratio - main.x, py = y * ratio - main.y;

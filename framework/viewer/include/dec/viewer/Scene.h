@@ -72,6 +72,8 @@ struct Scene {
     // When non-empty (one 2D point per vertex), the mesh is also drawn flat in the right half of
     // the window, coloured like the surface.
     std::vector<Vector2> planePositions;
+    // With plane positions: show only the flat view, over the whole window (no 3D view, no picking).
+    bool planeAlone = false;
 
     // Back to plain grey shading with nothing on top.
     void clear() { *this = Scene(); }
