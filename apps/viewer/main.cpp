@@ -39,7 +39,8 @@ using dec::cli::UsageError;
 
 const char* const kUsage =
     "usage: viewer MESH [--chapter N] [--mode M] [--reference] [--keys KEYS]\n"
-    "       viewer MESH [--chapter N] [--mode M] [--size WxH] [--overlay all|legend|none] --screenshot OUT.png\n"
+    "       viewer MESH [--chapter N] [--mode M] [--size WxH] [--overlay all|legend|none] [--click [shift+]X,Y ...]\n"
+    "              --screenshot OUT.png\n"
     "       viewer --list-modes\n"
     "\n"
     "Shows MESH (an OBJ file; polygons are split into triangles) in a window: drag to orbit, right-drag\n"
@@ -49,7 +50,9 @@ const char* const kUsage =
     "\n"
     "--screenshot renders one frame of --size pixels (default 1280x800) offscreen, writes it as PNG and\n"
     "exits; without a display it runs itself under xvfb-run (package xvfb) with Mesa's software OpenGL.\n"
-    "--overlay chooses the text drawn on it (default all). --frames N first draws N frames as the window\n"
+    "--overlay chooses the text drawn on it (default all). --click X,Y clicks the surface at that pixel of\n"
+    "the frame (from the top left; shift+X,Y with shift held) before the keys are typed; it may be repeated.\n"
+    "--frames N first draws N frames as the window\n"
     "would (without multisampling on software OpenGL) and prints the mean wall-clock and CPU time per\n"
     "frame.\n"
     "\n"
@@ -150,6 +153,27 @@ std::pair<int, int> parseSize(const std::string& text)
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
+struct Click {
+    double x = 0, y = 0;
+    bool shift = false;
+};
+
+// "X,Y" or "shift+X,Y": a pixel of the width × height frame, counted from the top left.
+Click parseClick(std::string text, int width, int height)
+{
+    Click click;
+    const std::string original = text;
+    if (text.rfind("shift+", 0) == 0) click.shift = true, text = text.substr(6);
+    const std::size_t comma = text.find(',');
+    if (comma == std::string::npos) throw UsageError("--click must look like 160,120 or shift+160,120, not '" + original + "'");
+    click.x = dec::cli::parseNumber(text.substr(0, comma), "--click x");
+    click.y = dec::cli::parseNumber(text.substr(comma + 1), "--click y");
+    if (click.x < 0 || click.y < 0 || click.x >= width || click.y >= height)
+        throw UsageError("--click " + original + " lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
+                         " frame");
+    return click;
+}
+
 bool haveDisplay()
 {
     const char* x = std::getenv("DISPLAY");
@@ -186,7 +210,7 @@ int rerunUnderXvfb(int argc, char** argv)
 
 int run(int argc, char** argv, const std::vector<std::string>& argList)
 {
-    const dec::cli::Arguments args(argList, {"--chapter", "--mode", "--size", "--screenshot", "--keys", "--frames", "--overlay"},
+    const dec::cli::Arguments args(argList, {"--chapter", "--mode", "--size", "--screenshot", "--keys", "--frames", "--overlay", "--click"},
                                    {"--list-modes", "--help", "-h"});
     if (args.flag("--help") || args.flag("-h")) {
         std::cout << kUsage << chapterHelp();
@@ -206,6 +230,9 @@ int run(int argc, char** argv, const std::vector<std::string>& argList)
     if (frames < 0) throw UsageError("--frames must not be negative");
     const bool offscreen = args.has("--screenshot") || frames > 0;
     if (args.has("--frames") && !args.has("--screenshot")) throw UsageError("--frames needs --screenshot");
+    if (args.has("--click") && !args.has("--screenshot")) throw UsageError("--click needs --screenshot");
+    std::vector<Click> clicks;
+    for (const std::string& c : args.values("--click")) clicks.push_back(parseClick(c, width, height));
 
     const std::string meshPath = args.positional(0, "MESH");
     dec::Mesh mesh = dec::cli::loadMeshVerbose(meshPath, true);
@@ -220,6 +247,7 @@ int run(int argc, char** argv, const std::vector<std::string>& argList)
     options.showLegend = overlay != "none";
     options.buildLabel = dec::isReferenceBuild() ? "reference" : "";
     dec::viewer::Viewer viewer(std::move(mesh), choice.chapter->create(), choice.variant, options);
+    for (const Click& c : clicks) viewer.click(c.x, c.y, width, height, c.shift);
     if (args.has("--keys")) {
         try {
             viewer.typeKeys(args.value("--keys"));

@@ -80,6 +80,14 @@ struct Viewer::Impl final : WindowInput {
     void scroll(double dy) override;
     void resized() override { redraw = true; }
     void click(double x, double y, bool shift);
+    // A click at pixel (px, py) of a width × height frame.
+    void clickPixel(double px, double py, int width, int height, bool shift);
+    void fitIfPending(const Viewport& main)
+    {
+        if (!fitPending) return;
+        camera.fit(toGlm(fitCentre), static_cast<float>(fitRadius), main.aspect());
+        fitPending = false;
+    }
 
     Viewer& owner;  // the ModeContext handed to the mode
     ViewerOptions options;
@@ -190,10 +198,7 @@ void Viewer::Impl::selectVariant(int index)
 void Viewer::Impl::drawFrame(int width, int height, bool forWindow)
 {
     const Viewport main = mainViewport(width, height);
-    if (fitPending) {
-        camera.fit(toGlm(fitCentre), static_cast<float>(fitRadius), main.aspect());
-        fitPending = false;
-    }
+    fitIfPending(main);
     if (sceneDirty) {
         renderer->upload(mesh, scene, normals);
         sceneDirty = false;
@@ -376,10 +381,16 @@ void Viewer::Impl::scroll(double dy)
 
 void Viewer::Impl::click(double x, double y, bool shift)
 {
-    if (!surfaceShown()) return;
     const double ratio = window->pixelRatio();
-    const Viewport main = mainViewport(window->framebufferWidth(), window->framebufferHeight());
-    const double px = x * ratio - main.x, py = y * ratio - main.y;
+    clickPixel(x * ratio, y * ratio, window->framebufferWidth(), window->framebufferHeight(), shift);
+}
+
+void Viewer::Impl::clickPixel(double x, double y, int width, int height, bool shift)
+{
+    if (!surfaceShown()) return;
+    const Viewport main = mainViewport(width, height);
+    fitIfPending(main);
+    const double px = x - main.x, py = y - main.y;
     if (px < 0 || py < 0 || px >= main.width || py >= main.height) return;
     const SurfacePick pick = pickSurface(mesh, camera.rayThroughPixel(px, py, main.width, main.height));
     if (!pick.hit) return;
@@ -408,6 +419,8 @@ void Viewer::typeKeys(const std::string& keys)
         impl_->trigger(*chord);
     }
 }
+
+void Viewer::click(double x, double y, int width, int height, bool shift) { impl_->clickPixel(x, y, width, height, shift); }
 
 void Viewer::run()
 {

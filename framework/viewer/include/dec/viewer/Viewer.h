@@ -38,6 +38,9 @@ public:
     // Acts as if the characters were typed, in order ('S' = shift+s). Throws std::invalid_argument
     // for a character no key is bound to.
     void typeKeys(const std::string& keys);
+    // Acts as if the surface were clicked at pixel (x, y), from the top left, of a width × height
+    // frame (a miss does nothing).
+    void click(double x, double y, int width, int height, bool shift);
     // Interactive loop until the window is closed.
     void run();
     // One frame of width × height pixels, drawn offscreen.
