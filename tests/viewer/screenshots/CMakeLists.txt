@@ -26,6 +26,14 @@ set(_mesh_args --generate-mesh)
 if(_mesh)
   set(_mesh_args --mesh ${_mesh})
 endif()
+# Chapter 7 flattens a disk; chapter 8 needs handles (not torus.obj: star1 vanishes on the diagonals
+# of its planar trapezoids). When these are missing the check generates stand-ins.
+if(EXISTS ${CMAKE_SOURCE_DIR}/meshes/hemisphere.obj)
+  list(APPEND _mesh_args --chapter-mesh 7=${CMAKE_SOURCE_DIR}/meshes/hemisphere.obj)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/meshes/genus-2.obj)
+  list(APPEND _mesh_args --chapter-mesh 8=${CMAKE_SOURCE_DIR}/meshes/genus-2.obj)
+endif()
 
 set(_out ${CMAKE_BINARY_DIR}/viewer-screenshots)
 if(TARGET viewer-reference)

@@ -1,10 +1,14 @@
-// viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) --out DIR [--student]
+// viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) [--chapter-mesh N=OBJ ...] --out DIR
+//                         [--student]
 //
 // Runs the viewer offscreen for every chapter mode it lists (`viewer --list-modes`) and checks the
 // pixels of each frame against what the mode's look promises: the mesh covers a plausible share
 // of the frame; plain shading adds no colours; colormaps show many distinct colours; textures show
-// both checker colours; line work changes the plain picture. It also checks a few keys (normal
-// lines, smoothing steps), the status line, and that a bad OBJ gets the loader's message.
+// both checker colours; line work changes the plain picture of the same mesh. Chapter N's modes
+// use the --chapter-mesh given for N (chapter 7 needs a disk, chapter 8 a closed surface with
+// handles), the others the --mesh. It also checks a few keys and clicks (normal lines, smoothing
+// steps, the flat view alone, Hodge parts, basis steps, trees, singularities), the status line, and
+// that a bad OBJ gets the loader's message.
 // --student: the student build, where an exercise may be a stub: the viewer must then exit with
 // status 3, say "not implemented" on the terminal and in the picture, and still write it.
 //
@@ -148,6 +152,20 @@ double differingShare(const Image& a, const Image& b, std::array<long, 3>* bluis
     return static_cast<double>(differing) / (static_cast<double>(a.width) * a.height);
 }
 
+// Share of pixels that are line work (more than 40 off the plain frame) in exactly one of the two
+// frames: where the lines lie, whatever their colour.
+double lineMaskDifference(const Image& a, const Image& b, const Image& plain)
+{
+    if (a.width != b.width || a.height != b.height || a.width != plain.width || a.height != plain.height) return 1.0;
+    long differing = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const auto p = plain.pixel(x, y);
+            differing += (channelDistance(a.pixel(x, y), p) > 40) != (channelDistance(b.pixel(x, y), p) > 40);
+        }
+    return static_cast<double>(differing) / (static_cast<double>(a.width) * a.height);
+}
+
 // Pixels of the bottom strip (the status line) that are dark panel, light text, or error red.
 struct StatusPixels {
     double panel = 0;
@@ -202,16 +220,22 @@ int rerunUnderXvfb(int argc, char** argv)
 int main(int argc, char** argv)
 {
     std::string viewer, meshPath, out;
+    std::map<int, std::string> chapterMeshes;
     bool student = false, generate = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--viewer" && i + 1 < argc) viewer = argv[++i];
         else if (a == "--mesh" && i + 1 < argc) meshPath = argv[++i];
+        else if (a == "--chapter-mesh" && i + 1 < argc && std::strchr(argv[i + 1], '=')) {
+            const std::string spec = argv[++i];
+            chapterMeshes[std::atoi(spec.substr(0, spec.find('=')).c_str())] = spec.substr(spec.find('=') + 1);
+        }
         else if (a == "--out" && i + 1 < argc) out = argv[++i];
         else if (a == "--student") student = true;
         else if (a == "--generate-mesh") generate = true;
         else {
-            std::cerr << "usage: viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) --out DIR [--student]\n";
+            std::cerr << "usage: viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) [--chapter-mesh N=OBJ ...] "
+                         "--out DIR [--student]\n";
             return 2;
         }
     }
@@ -235,7 +259,19 @@ int main(int argc, char** argv)
     const std::string diskPath = out + "/disk-texcoords.obj";
     dec::writeOBJ(disk, diskPath);
 
+    // Chapters 7 and 8 cannot use a sphere: without a shipped mesh they get generated ones.
+    if (!chapterMeshes.count(7)) {
+        chapterMeshes[7] = out + "/hemisphere.obj";
+        dec::writeOBJ(dec::generate::hemisphere(16), chapterMeshes[7]);
+    }
+    if (!chapterMeshes.count(8)) {
+        chapterMeshes[8] = out + "/genus-2.obj";
+        dec::writeOBJ(dec::generate::genusSurface(2, 2), chapterMeshes[8]);
+    }
+    auto meshFor = [&](int chapter) { return chapterMeshes.count(chapter) ? chapterMeshes[chapter] : meshPath; };
+
     std::cout << (student ? "student" : "reference") << " viewer " << viewer << "\nmesh " << meshPath << '\n';
+    for (const auto& [chapter, path] : chapterMeshes) std::cout << "chapter " << chapter << " mesh " << path << '\n';
     const Run list = runViewer(viewer, {"--list-modes"}, out, "list-modes");
     std::vector<ModeInfo> modes;
     std::istringstream lines(list.out);
@@ -249,7 +285,7 @@ int main(int argc, char** argv)
 
     const std::string size = "320x240";
     auto frame = [&](const ModeInfo& m, const std::string& tag, const std::vector<std::string>& extra, Run* run) {
-        const std::string mesh = m.chapter == 0 && m.look == "texture" ? diskPath : meshPath;
+        const std::string mesh = m.chapter == 0 && m.look == "texture" ? diskPath : meshFor(m.chapter);
         const std::string png = out + "/" + tag + ".png";
         std::remove(png.c_str());
         std::vector<std::string> args = {mesh, "--chapter", std::to_string(m.chapter), "--mode", m.name, "--size", size,
@@ -265,9 +301,26 @@ int main(int argc, char** argv)
         return image;
     };
 
-    // The plain shaded frame, which line work must change.
-    Run plainRun;
-    const Image plain = frame({0, "shaded", "shaded"}, "plain-shaded", {"--overlay", "none"}, &plainRun);
+    // The plain shaded frame of each chapter's mesh, which line work must change.
+    std::map<std::string, Image> plainFrames;
+    auto plainFor = [&](int chapter) -> const Image& {
+        const std::string mesh = meshFor(chapter);
+        if (!plainFrames.count(mesh)) {
+            Run plainRun;
+            const std::string tag = "plain-shaded-" + std::to_string(plainFrames.size());
+            std::vector<std::string> args = {mesh, "--size", size, "--overlay", "none", "--screenshot", out + "/" + tag + ".png"};
+            plainRun = runViewer(viewer, args, out, tag);
+            Image image;
+            try {
+                image = dec::viewer::readPNG(out + "/" + tag + ".png");
+            } catch (const std::exception& e) {
+                check(false, tag + ": the plain frame of " + mesh + " can be read (" + e.what() + ")");
+            }
+            plainFrames[mesh] = image;
+        }
+        return plainFrames[mesh];
+    };
+    const Image plain = plainFor(0);
 
     for (const ModeInfo& m : modes) {
         const std::string tag = "c" + std::to_string(m.chapter) + "-" + m.name;
@@ -300,8 +353,10 @@ int main(int argc, char** argv)
         if (m.look == "texture")
             check(metrics.orange > 0.15 && metrics.neutral > 0.15,
                   tag + ": both checker colours show (" + format(metrics.orange) + " orange, " + format(metrics.neutral) + " light)");
-        if (m.look == "lines")
-            check(differingShare(image, plain) > 0.005, tag + ": the lines change " + format(differingShare(image, plain)) + " of the frame");
+        if (m.look == "lines") {
+            const double share = differingShare(image, plainFor(m.chapter));
+            check(share > 0.005, tag + ": the lines change " + format(share) + " of the frame");
+        }
     }
 
     // Keys with a visible effect: normal lines in chapter 5, smoothing steps in chapter 6.
@@ -328,6 +383,72 @@ int main(int argc, char** argv)
         else
             check(student && b.status == 3 && b.err.find("not implemented: ") != std::string::npos,
                   "c6: smoothing steps run, or report the stub in the student build (status " + std::to_string(b.status) + ")");
+    }
+
+    // A key that must change the picture: `keys` against `baseKeys` (empty: none) in the same mode.
+    // In the student build a stub may leave both frames alike; it must then say so (status 3).
+    // With `byPlace`, only where the lines lie counts, not their colour.
+    auto keyChanges = [&](const ModeInfo& m, const std::string& keys, const std::string& baseKeys, double least,
+                          const std::string& what, bool byPlace = false) {
+        Run a, b;
+        std::vector<std::string> baseArgs = {"--overlay", "none"};
+        if (!baseKeys.empty()) baseArgs.insert(baseArgs.end(), {"--keys", baseKeys});
+        const std::string stem = "c" + std::to_string(m.chapter) + "-" + m.name + "-keys-";
+        const Image before = frame(m, stem + (baseKeys.empty() ? "none" : baseKeys), baseArgs, &a);
+        const Image after = frame(m, stem + keys, {"--overlay", "none", "--keys", keys}, &b);
+        if (a.status == 0 && b.status == 0) {
+            const double share = byPlace ? lineMaskDifference(before, after, plainFor(m.chapter)) : differingShare(before, after);
+            check(share > least, "c" + std::to_string(m.chapter) + ": " + what + " (" + format(share) + " of the frame)");
+        } else {
+            check(student && b.status == 3 && b.err.find("not implemented: ") != std::string::npos,
+                  "c" + std::to_string(m.chapter) + ": " + what + ", or the stub is reported (status " +
+                      std::to_string(b.status) + ")");
+        }
+        return after;
+    };
+    if (const auto m = findMode(7, "flatten"); m != modes.end()) {
+        const Image alone = keyChanges(*m, "t", "", 0.05, "key t shows the flat view alone");
+        const double coverage = measure(alone).coverage;
+        check(coverage > 0.08 && coverage < 0.95, "c7: the flat view alone covers " + format(coverage) + " of the frame");
+    }
+    if (const auto m = findMode(8, "hodge"); m != modes.end()) {
+        const char* const parts[] = {"o", "e", "x", "g"};
+        const char* const names[] = {"omega", "exact", "coexact", "harmonic"};
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j)
+                keyChanges(*m, parts[j], parts[i], 0.003,
+                           std::string("the ") + names[j] + " part's arrows lie elsewhere than the " + names[i] + " part's", true);
+    }
+    if (const auto m = findMode(8, "harmonic"); m != modes.end())
+        keyChanges(*m, "]", "", 0.003, "key ] steps to another basis form and loop", true);
+    if (const auto m = findMode(8, "generators"); m != modes.end()) keyChanges(*m, "t", "", 0.01, "key t draws the tree and cotree");
+
+    // Field design: shift+click on the surface steps a vertex through +1, -1 and back to none; the
+    // automatic singularities follow, so three clicks give back the first picture exactly.
+    if (const auto m = findMode(8, "connection"); m != modes.end()) {
+        const Image& surface = plainFor(8);
+        int px = -1, py = -1;
+        long best = -1;
+        for (int y = 0; y < surface.height && surface.width > 0; ++y)
+            for (int x = 0; x < surface.width; ++x) {
+                const long d = long(x - surface.width / 2) * (x - surface.width / 2) + long(y - surface.height / 2) * (y - surface.height / 2);
+                if (channelDistance(surface.pixel(x, y), kBackground) > 8 && (best < 0 || d < best)) best = d, px = x, py = y;
+            }
+        check(px >= 0, "c8: the plain frame shows the surface to click on");
+        if (px >= 0) {
+            const std::string at = "shift+" + std::to_string(px) + "," + std::to_string(py);
+            Run none, one, three;
+            const Image before = frame(*m, "c8-click-0", {"--overlay", "none"}, &none);
+            const Image once = frame(*m, "c8-click-1", {"--overlay", "none", "--click", at}, &one);
+            const Image thrice = frame(*m, "c8-click-3", {"--overlay", "none", "--click", at, "--click", at, "--click", at}, &three);
+            const std::string said = one.out + one.err, saidThrice = three.out + three.err;
+            check(said.find("index +1") != std::string::npos, "c8: a shift+click puts a +1 singularity on a vertex");
+            check(saidThrice.find("index -1") != std::string::npos && saidThrice.find("no singularity") != std::string::npos,
+                  "c8: shift+clicks step the vertex through -1 and back to none");
+            check(differingShare(before, once) > 0.0005, "c8: the click changes the picture (" + format(differingShare(before, once)) + ")");
+            check(differingShare(before, thrice) == 0.0, "c8: three clicks on one vertex give back the first picture");
+            if (!student) check(one.status == 0 && three.status == 0, "c8: the field is recomputed after each click");
+        }
     }
 
     // The status line: a dark panel with light text along the bottom.
