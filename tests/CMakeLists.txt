@@ -32,6 +32,9 @@ endif()
 # tests/viewer: the viewer core without a GL context; viewer/screenshots: rendered frames (Xvfb).
 if(TARGET dec_viewer)
   dec_add_test_suite(test_viewer viewer dec_viewer)
+  # The chapter 8 singularity bookkeeping of apps/viewer needs no GL context: tested with the core.
+  target_sources(test_viewer PRIVATE ${CMAKE_SOURCE_DIR}/apps/viewer/SingularityLayout.cpp)
+  target_include_directories(test_viewer PRIVATE ${CMAKE_SOURCE_DIR}/apps/viewer)
   add_subdirectory(viewer/screenshots)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)

@@ -423,8 +423,9 @@ int main(int argc, char** argv)
         keyChanges(*m, "]", "", 0.003, "key ] steps to another basis form and loop", true);
     if (const auto m = findMode(8, "generators"); m != modes.end()) keyChanges(*m, "t", "", 0.01, "key t draws the tree and cotree");
 
-    // Field design: shift+click on the surface steps a vertex through +1, -1 and back to none; the
-    // automatic singularities follow, so three clicks give back the first picture exactly.
+    // Field design: shift+click on the surface steps a vertex through +1, -1 and back to none. The
+    // automatic singularities follow; on a surface with chi < 0 (the default genus-2) the -1 step
+    // leaves only the oldest of them, so three clicks give back the first picture exactly.
     if (const auto m = findMode(8, "connection"); m != modes.end()) {
         const Image& surface = plainFor(8);
         int px = -1, py = -1;
@@ -447,7 +448,11 @@ int main(int argc, char** argv)
                   "c8: shift+clicks step the vertex through -1 and back to none");
             check(differingShare(before, once) > 0.0005, "c8: the click changes the picture (" + format(differingShare(before, once)) + ")");
             check(differingShare(before, thrice) == 0.0, "c8: three clicks on one vertex give back the first picture");
-            if (!student) check(one.status == 0 && three.status == 0, "c8: the field is recomputed after each click");
+            if (!student) {
+                const double moved = lineMaskDifference(before, once, surface);
+                check(one.status == 0 && three.status == 0 && moved > 0.01,
+                      "c8: the field is recomputed after the click (arrows move in " + format(moved) + " of the frame)");
+            }
         }
     }
 
