@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the batch, release and Gradescope tests: running shell commands, making folders and
-// files, and finding exercise units by their label in the build's grader-units.json.
+// files, and finding exercise units by their label in grader/exercise-units.json.
 
 #include "grader/GraderRun.h"
 
@@ -73,10 +73,16 @@ inline std::string freshFolder(const std::string& stem)
 inline void removeFolder(const std::string& path) { std::system(("rm -rf '" + path + "'").c_str()); }
 
 // "chapter/file" of the exercise unit whose stub is marked TODO(label), or "" when none is.
+// The table the judge maps exercise labels to units with.
+inline nlohmann::json exerciseUnits()
+{
+    const nlohmann::json table = readJson(std::string(DEC_SOURCE_DIR) + "/grader/exercise-units.json");
+    return table.is_object() && table.contains("units") ? table["units"] : nlohmann::json::array();
+}
+
 inline std::string unitWithLabel(const std::string& label)
 {
-    const nlohmann::json units = readJson(binary("grader-units.json"));
-    if (!units.is_array()) return {};
+    const nlohmann::json units = exerciseUnits();
     for (const auto& u : units)
         for (const auto& l : u["labels"])
             if (l == label) return u["unit"].get<std::string>();
@@ -86,8 +92,7 @@ inline std::string unitWithLabel(const std::string& label)
 // The id of that unit ("ch06_laplacian_coding02_cotan"), or "".
 inline std::string unitIdWithLabel(const std::string& label)
 {
-    const nlohmann::json units = readJson(binary("grader-units.json"));
-    if (!units.is_array()) return {};
+    const nlohmann::json units = exerciseUnits();
     for (const auto& u : units)
         for (const auto& l : u["labels"])
             if (l == label) return u["id"].get<std::string>();

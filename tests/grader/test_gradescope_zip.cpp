@@ -113,7 +113,7 @@ TEST_CASE("the Gradescope zip builds in a fake /autograder and grades submission
         const std::string label = tests.front().first, unit = unitWithLabel(label);
         REQUIRE_FALSE(unit.empty());
         std::set<std::string> unitLabels;
-        for (const auto& u : readJson(binary("grader-units.json")))
+        for (const auto& u : exerciseUnits())
             if (u["unit"] == unit)
                 for (const auto& l : u["labels"]) unitLabels.insert(l.get<std::string>());
         double expected = 0.0;
