@@ -19,6 +19,9 @@ using namespace dec::viewer;
 
 enum Variant { Flatten = 0, Checker = 1, DistortionView = 2 };
 
+// The flatten view starts with the wireframe on up to this many faces (key w toggles it).
+constexpr int kWireframeFaces = 20000;
+
 class ParameterizationMode final : public Mode {
 public:
     std::string title() const override { return "chapter 7: conformal parameterization"; }
@@ -111,7 +114,8 @@ private:
     {
         Scene& scene = context.scene();
         scene.clear();
-        context.setWireframe(variant_ == Flatten);
+        // The edges show how triangles map, as long as they are a few pixels apart (and cheap to draw).
+        context.setWireframe(variant_ == Flatten && context.mesh().nFaces() <= kWireframeFaces);
         if (ensureFlattened(context)) {
             Mesh& mesh = context.mesh();
             mesh.texcoord = uv_;  // the checkerboard is drawn in the mesh's own texture coordinates
