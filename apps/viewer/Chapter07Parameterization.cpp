@@ -60,8 +60,8 @@ public:
         if (!flattened_) return "";
         std::ostringstream s;
         if (planeAlone_ && variant_ != Checker) s << "flat view alone  |  ";
-        s << "distortion mean " << formatValue(summary_.meanDistortion) << ", max " << formatValue(summary_.maxDistortion)
-          << ", " << summary_.flippedFaces << " flipped";
+        s << "distortion mean " << formatValue(summary_.meanDistortion) << ", max "
+          << formatValue(summary_.maxDistortion) << ", " << summary_.flippedFaces << " flipped";
         if (variant_ != DistortionView) s << "  |  " << squares_ << " squares";
         return s.str();
     }
@@ -92,7 +92,8 @@ private:
         summary_ = summarizeDistortion(mesh, uv_);
         flattened_ = true;
         if (summary_.flippedFaces > 0)
-            context.message(std::to_string(summary_.flippedFaces) + " triangles are flipped by the flattening (first: face " +
+            context.message(std::to_string(summary_.flippedFaces) +
+                            " triangles are flipped by the flattening (first: face " +
                             std::to_string(summary_.firstFlippedFace) + "; magenta in the distortion view)");
         return true;
     }

@@ -31,7 +31,8 @@ enum Variant { Hodge = 0, Generators = 1, Harmonic = 2, Design = 3 };
 enum Part { Omega = 0, Exact = 1, Coexact = 2, HarmonicPart = 3 };
 
 const char* const kPartNames[] = {"omega", "exact d alpha", "coexact delta beta", "harmonic gamma"};
-const glm::vec3 kPartColors[] = {{0.15f, 0.15f, 0.20f}, {0.10f, 0.35f, 0.85f}, {0.05f, 0.55f, 0.25f}, {0.80f, 0.15f, 0.45f}};
+const glm::vec3 kPartColors[] = {
+    {0.15f, 0.15f, 0.20f}, {0.10f, 0.35f, 0.85f}, {0.05f, 0.55f, 0.25f}, {0.80f, 0.15f, 0.45f}};
 const glm::vec3 kFieldColor{0.10f, 0.25f, 0.70f};
 const glm::vec3 kTreeColor{0.10f, 0.50f, 0.20f};
 const glm::vec3 kCotreeColor{0.70f, 0.15f, 0.15f};
@@ -95,6 +96,7 @@ public:
         const Mesh& mesh = context.mesh();
         omega_ = sampleOneForm(mesh);
         layout_.emplace(mesh);
+        closedSurface_ = mesh.isClosed() && mesh.connectedComponents() == 1;
     }
 
     void bindKeys(ModeContext& context, KeyBindings& keys) override
@@ -157,6 +159,10 @@ public:
             context.message("shift+click on a vertex to add or remove a singularity");
             return;
         }
+        if (!closedSurface_) {
+            requireClosed(context, "trivial connections");
+            return;
+        }
         layout_->step(pick.vertex);
         const VertexData<int> k = layout_->indices();
         const int now = k[static_cast<std::size_t>(pick.vertex)];
@@ -178,7 +184,7 @@ public:
             if (showTrees_) s << "  |  green tree, red cotree";
         } else if (variant_ == Harmonic && !bases_.empty()) {
             s << "basis " << basis_ + 1 << " of " << bases_.size();
-        } else if (variant_ == Design) {
+        } else if (variant_ == Design && closedSurface_) {
             s << designStatus();
         }
         return s.str();
@@ -204,11 +210,11 @@ private:
             const DenseVector<double> alpha = hodge.computeZeroFormPotential(omega_);
             const DenseVector<double> beta = hodge.computeTwoFormPotential(omega_);
             if (alpha.size() != mesh.nVertices())
-                throw std::runtime_error("computeZeroFormPotential gave " + std::to_string(alpha.size()) + " values for " +
-                                         std::to_string(mesh.nVertices()) + " vertices");
+                throw std::runtime_error("computeZeroFormPotential gave " + std::to_string(alpha.size()) +
+                                         " values for " + std::to_string(mesh.nVertices()) + " vertices");
             if (beta.size() != mesh.nFaces())
-                throw std::runtime_error("computeTwoFormPotential gave " + std::to_string(beta.size()) + " values for " +
-                                         std::to_string(mesh.nFaces()) + " faces");
+                throw std::runtime_error("computeTwoFormPotential gave " + std::to_string(beta.size()) +
+                                         " values for " + std::to_string(mesh.nFaces()) + " faces");
             HodgeParts h;
             h.parts[Omega] = omega_;
             h.parts[Exact] = hodge.exactPart(alpha);
@@ -237,7 +243,10 @@ private:
     bool ensureTreeCotree(ModeContext& context)
     {
         if (treeCotree_ || failed_.treeCotree) return bool(treeCotree_);
-        if (!requireClosed(context, "generators")) return failed_.treeCotree = true, false;
+        if (!requireClosed(context, "generators")) {
+            failed_.treeCotree = true;
+            return false;
+        }
         const Mesh& mesh = context.mesh();
         genus_ = mesh.genus();
         failed_.treeCotree = !context.attempt("building the tree-cotree generators", [&] {
@@ -272,7 +281,8 @@ private:
             if (bases.size() != treeCotree_->generators.size())
                 throw std::runtime_error("HarmonicBases::build gave " + std::to_string(bases.size()) + " bases for " +
                                          std::to_string(treeCotree_->generators.size()) + " generators");
-            for (std::size_t i = 0; i < bases.size(); ++i) requireOneForm(mesh, bases[i], "basis " + std::to_string(i + 1));
+            for (std::size_t i = 0; i < bases.size(); ++i)
+                requireOneForm(mesh, bases[i], "basis " + std::to_string(i + 1));
             bases_ = std::move(bases);
         });
         return !bases_.empty();
@@ -283,7 +293,10 @@ private:
         if (!fieldStale_) return fieldAngles_.size() > 0;
         if (failed_.connection) return false;
         if (!connection_) {
-            if (!requireClosed(context, "trivial connections")) return failed_.connection = true, false;
+            if (!requireClosed(context, "trivial connections")) {
+                failed_.connection = true;
+                return false;
+            }
             const Mesh& mesh = context.mesh();
             failed_.connection = !context.attempt("setting up the trivial connection",
                                                   [&] { connection_ = std::make_unique<Connection>(mesh); });
@@ -390,12 +403,18 @@ private:
 
     void drawDesign(ModeContext& context, const FaceSample& sample)
     {
+        if (!closedSurface_) {
+            requireClosed(context, "trivial connections");
+            return;
+        }
         Scene& scene = context.scene();
         const Mesh& mesh = context.mesh();
         for (const Singularity& s : layout_->placed())
-            scene.markers.add(mesh.position[static_cast<std::size_t>(s.vertex)], s.index > 0 ? colors::positive : colors::negative);
+            scene.markers.add(mesh.position[static_cast<std::size_t>(s.vertex)],
+                              s.index > 0 ? colors::positive : colors::negative);
         for (const Singularity& s : layout_->automatic())
-            scene.markers.add(mesh.position[static_cast<std::size_t>(s.vertex)], s.index > 0 ? kAutoPositive : kAutoNegative);
+            scene.markers.add(mesh.position[static_cast<std::size_t>(s.vertex)],
+                              s.index > 0 ? kAutoPositive : kAutoNegative);
         if (!ensureField(context)) return;
         LineSet arrows;
         ArrowStyle style;
@@ -438,6 +457,7 @@ private:
     int arrows_ = 700;
     int genus_ = 0;
     bool showTrees_ = false;
+    bool closedSurface_ = false;  // one closed component: what tree-cotree and connections need
     bool fieldStale_ = true;
     Failures failed_;
     DenseVector<double> omega_;

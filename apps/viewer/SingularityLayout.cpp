@@ -6,7 +6,8 @@
 
 namespace dec::app {
 
-SingularityLayout::SingularityLayout(const Mesh& mesh) : positions_(mesh.position.raw()), chi_(mesh.eulerCharacteristic())
+SingularityLayout::SingularityLayout(const Mesh& mesh)
+    : positions_(mesh.position.raw()), chi_(mesh.eulerCharacteristic())
 {
     balance();
 }

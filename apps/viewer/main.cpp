@@ -52,9 +52,8 @@ const char* const kUsage =
     "exits; without a display it runs itself under xvfb-run (package xvfb) with Mesa's software OpenGL.\n"
     "--overlay chooses the text drawn on it (default all). --click X,Y clicks the surface at that pixel of\n"
     "the frame (from the top left; shift+X,Y with shift held) before the keys are typed; it may be repeated.\n"
-    "--frames N first draws N frames as the window\n"
-    "would (without multisampling on software OpenGL) and prints the mean wall-clock and CPU time per\n"
-    "frame.\n"
+    "--frames N first draws N frames as the window would (without multisampling on software OpenGL) and\n"
+    "prints the mean wall-clock and CPU time per frame.\n"
     "\n"
     "Exit status: 0; 1 on errors (a bad OBJ file: the loader's message); 2 on usage errors; 3 when an\n"
     "exercise the view needs is not implemented (the picture is still written, with the message in it).\n";
@@ -165,12 +164,13 @@ Click parseClick(std::string text, int width, int height)
     const std::string original = text;
     if (text.rfind("shift+", 0) == 0) click.shift = true, text = text.substr(6);
     const std::size_t comma = text.find(',');
-    if (comma == std::string::npos) throw UsageError("--click must look like 160,120 or shift+160,120, not '" + original + "'");
+    if (comma == std::string::npos)
+        throw UsageError("--click must look like 160,120 or shift+160,120, not '" + original + "'");
     click.x = dec::cli::parseNumber(text.substr(0, comma), "--click x");
     click.y = dec::cli::parseNumber(text.substr(comma + 1), "--click y");
     if (click.x < 0 || click.y < 0 || click.x >= width || click.y >= height)
-        throw UsageError("--click " + original + " lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
-                         " frame");
+        throw UsageError("--click " + original + " lies outside the " + std::to_string(width) + "x" +
+                         std::to_string(height) + " frame");
     return click;
 }
 
@@ -210,8 +210,9 @@ int rerunUnderXvfb(int argc, char** argv)
 
 int run(int argc, char** argv, const std::vector<std::string>& argList)
 {
-    const dec::cli::Arguments args(argList, {"--chapter", "--mode", "--size", "--screenshot", "--keys", "--frames", "--overlay", "--click"},
-                                   {"--list-modes", "--help", "-h"});
+    const dec::cli::Arguments args(
+        argList, {"--chapter", "--mode", "--size", "--screenshot", "--keys", "--frames", "--overlay", "--click"},
+        {"--list-modes", "--help", "-h"});
     if (args.flag("--help") || args.flag("-h")) {
         std::cout << kUsage << chapterHelp();
         return 0;

@@ -61,7 +61,10 @@ struct Viewer::Impl final : WindowInput {
     bool surfaceShown() const { return !(planeShown() && scene.planeAlone); }
     // The 3D view: the whole frame, its left half beside a flat view, or (flat view alone) the
     // whole frame again, only for fitting the camera.
-    Viewport mainViewport(int w, int h) const { return planeShown() && !scene.planeAlone ? Viewport{0, 0, w / 2, h} : Viewport{0, 0, w, h}; }
+    Viewport mainViewport(int w, int h) const
+    {
+        return planeShown() && !scene.planeAlone ? Viewport{0, 0, w / 2, h} : Viewport{0, 0, w, h};
+    }
     // Window frames skip multisampling on software renderers, to stay interactive; images never do.
     void drawFrame(int width, int height, bool forWindow);
     void drawOverlay(int width, int height);
@@ -210,7 +213,8 @@ void Viewer::Impl::drawFrame(int width, int height, bool forWindow)
         renderer->drawSurface(camera, main, display);
         if (planeShown()) {
             renderer->drawPlane({main.width, 0, width - main.width, height}, display);
-            renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height), {0.6f, 0.6f, 0.6f, 1.0f});
+            renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height),
+                                     {0.6f, 0.6f, 0.6f, 1.0f});
         }
     }
     drawOverlay(width, height);
@@ -420,7 +424,10 @@ void Viewer::typeKeys(const std::string& keys)
     }
 }
 
-void Viewer::click(double x, double y, int width, int height, bool shift) { impl_->clickPixel(x, y, width, height, shift); }
+void Viewer::click(double x, double y, int width, int height, bool shift)
+{
+    impl_->clickPixel(x, y, width, height, shift);
+}
 
 void Viewer::run()
 {

@@ -229,12 +229,13 @@ int main(int argc, char** argv)
         else if (a == "--chapter-mesh" && i + 1 < argc && std::strchr(argv[i + 1], '=')) {
             const std::string spec = argv[++i];
             chapterMeshes[std::atoi(spec.substr(0, spec.find('=')).c_str())] = spec.substr(spec.find('=') + 1);
-        }
-        else if (a == "--out" && i + 1 < argc) out = argv[++i];
+        } else if (a == "--out" && i + 1 < argc)
+            out = argv[++i];
         else if (a == "--student") student = true;
         else if (a == "--generate-mesh") generate = true;
         else {
-            std::cerr << "usage: viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) [--chapter-mesh N=OBJ ...] "
+            std::cerr << "usage: viewer_screenshot_check --viewer PATH (--mesh OBJ | --generate-mesh) [--chapter-mesh "
+                         "N=OBJ ...] "
                          "--out DIR [--student]\n";
             return 2;
         }
@@ -308,7 +309,8 @@ int main(int argc, char** argv)
         if (!plainFrames.count(mesh)) {
             Run plainRun;
             const std::string tag = "plain-shaded-" + std::to_string(plainFrames.size());
-            std::vector<std::string> args = {mesh, "--size", size, "--overlay", "none", "--screenshot", out + "/" + tag + ".png"};
+            std::vector<std::string> args = {
+                mesh, "--size", size, "--overlay", "none", "--screenshot", out + "/" + tag + ".png"};
             plainRun = runViewer(viewer, args, out, tag);
             Image image;
             try {
@@ -397,8 +399,10 @@ int main(int argc, char** argv)
         const Image before = frame(m, stem + (baseKeys.empty() ? "none" : baseKeys), baseArgs, &a);
         const Image after = frame(m, stem + keys, {"--overlay", "none", "--keys", keys}, &b);
         if (a.status == 0 && b.status == 0) {
-            const double share = byPlace ? lineMaskDifference(before, after, plainFor(m.chapter)) : differingShare(before, after);
-            check(share > least, "c" + std::to_string(m.chapter) + ": " + what + " (" + format(share) + " of the frame)");
+            const double share =
+                byPlace ? lineMaskDifference(before, after, plainFor(m.chapter)) : differingShare(before, after);
+            check(share > least,
+                  "c" + std::to_string(m.chapter) + ": " + what + " (" + format(share) + " of the frame)");
         } else {
             check(student && b.status == 3 && b.err.find("not implemented: ") != std::string::npos,
                   "c" + std::to_string(m.chapter) + ": " + what + ", or the stub is reported (status " +
@@ -409,7 +413,8 @@ int main(int argc, char** argv)
     if (const auto m = findMode(7, "flatten"); m != modes.end()) {
         const Image alone = keyChanges(*m, "t", "", 0.05, "key t shows the flat view alone");
         const double coverage = measure(alone).coverage;
-        check(coverage > 0.08 && coverage < 0.95, "c7: the flat view alone covers " + format(coverage) + " of the frame");
+        check(coverage > 0.08 && coverage < 0.95,
+              "c7: the flat view alone covers " + format(coverage) + " of the frame");
     }
     if (const auto m = findMode(8, "hodge"); m != modes.end()) {
         const char* const parts[] = {"o", "e", "x", "g"};
@@ -417,11 +422,14 @@ int main(int argc, char** argv)
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j)
                 keyChanges(*m, parts[j], parts[i], 0.003,
-                           std::string("the ") + names[j] + " part's arrows lie elsewhere than the " + names[i] + " part's", true);
+                           std::string("the ") + names[j] + " part's arrows lie elsewhere than the " + names[i] +
+                               " part's",
+                           true);
     }
     if (const auto m = findMode(8, "harmonic"); m != modes.end())
         keyChanges(*m, "]", "", 0.003, "key ] steps to another basis form and loop", true);
-    if (const auto m = findMode(8, "generators"); m != modes.end()) keyChanges(*m, "t", "", 0.01, "key t draws the tree and cotree");
+    if (const auto m = findMode(8, "generators"); m != modes.end())
+        keyChanges(*m, "t", "", 0.01, "key t draws the tree and cotree");
 
     // Field design: shift+click on the surface steps a vertex through +1, -1 and back to none. The
     // automatic singularities follow; on a surface with chi < 0 (the default genus-2) the -1 step
@@ -432,8 +440,10 @@ int main(int argc, char** argv)
         long best = -1;
         for (int y = 0; y < surface.height && surface.width > 0; ++y)
             for (int x = 0; x < surface.width; ++x) {
-                const long d = long(x - surface.width / 2) * (x - surface.width / 2) + long(y - surface.height / 2) * (y - surface.height / 2);
-                if (channelDistance(surface.pixel(x, y), kBackground) > 8 && (best < 0 || d < best)) best = d, px = x, py = y;
+                const long d = long(x - surface.width / 2) * (x - surface.width / 2) +
+                               long(y - surface.height / 2) * (y - surface.height / 2);
+                if (channelDistance(surface.pixel(x, y), kBackground) > 8 && (best < 0 || d < best))
+                    best = d, px = x, py = y;
             }
         check(px >= 0, "c8: the plain frame shows the surface to click on");
         if (px >= 0) {
@@ -441,17 +451,21 @@ int main(int argc, char** argv)
             Run none, one, three;
             const Image before = frame(*m, "c8-click-0", {"--overlay", "none"}, &none);
             const Image once = frame(*m, "c8-click-1", {"--overlay", "none", "--click", at}, &one);
-            const Image thrice = frame(*m, "c8-click-3", {"--overlay", "none", "--click", at, "--click", at, "--click", at}, &three);
+            const Image thrice =
+                frame(*m, "c8-click-3", {"--overlay", "none", "--click", at, "--click", at, "--click", at}, &three);
             const std::string said = one.out + one.err, saidThrice = three.out + three.err;
             check(said.find("index +1") != std::string::npos, "c8: a shift+click puts a +1 singularity on a vertex");
-            check(saidThrice.find("index -1") != std::string::npos && saidThrice.find("no singularity") != std::string::npos,
+            check(saidThrice.find("index -1") != std::string::npos &&
+                      saidThrice.find("no singularity") != std::string::npos,
                   "c8: shift+clicks step the vertex through -1 and back to none");
-            check(differingShare(before, once) > 0.0005, "c8: the click changes the picture (" + format(differingShare(before, once)) + ")");
+            check(differingShare(before, once) > 0.0005,
+                  "c8: the click changes the picture (" + format(differingShare(before, once)) + ")");
             check(differingShare(before, thrice) == 0.0, "c8: three clicks on one vertex give back the first picture");
             if (!student) {
                 const double moved = lineMaskDifference(before, once, surface);
                 check(one.status == 0 && three.status == 0 && moved > 0.01,
-                      "c8: the field is recomputed after the click (arrows move in " + format(moved) + " of the frame)");
+                      "c8: the field is recomputed after the click (arrows move in " + format(moved) +
+                          " of the frame)");
             }
         }
     }
