@@ -177,8 +177,11 @@ public:
     {
         std::ostringstream s;
         if (variant_ == Hodge) {
-            s << "part: " << kPartNames[part_];
-            if (hodge_) s << "  |  energy share " << formatValue(hodge_->share[static_cast<std::size_t>(part_)]);
+            if (hodge_)
+                s << "part: " << kPartNames[part_] << "  |  energy share "
+                  << formatValue(hodge_->share[static_cast<std::size_t>(part_)]);
+            else
+                s << "part: omega (no decomposition)";
         } else if (variant_ == Generators && treeCotree_) {
             s << treeCotree_->generators.size() << " generators (2g = " << 2 * genus_ << ")";
             if (showTrees_) s << "  |  green tree, red cotree";
