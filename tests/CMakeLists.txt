@@ -16,7 +16,7 @@ function(dec_add_test_suite name folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${name} PRIVATE Catch2::Catch2 dec_framework nlohmann_json::nlohmann_json ${ARGN})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
 endfunction()
 
 dec_add_test_suite(test_framework framework)

@@ -350,7 +350,7 @@ TEST_CASE("bad indices and coordinates are refused", "[mesh][validation]")
     SECTION("no faces") { CHECK(refusal(Soup{tri.positions, {}}).kind == MeshProblemKind::NoFaces); }
 }
 
-TEST_CASE("isolated vertices are dropped with a warning; zero-area faces are warned about", "[mesh][validation]")
+TEST_CASE("isolated vertices are dropped with a warning, and zero-area faces are warned about", "[mesh][validation]")
 {
     SECTION("isolated vertex")
     {

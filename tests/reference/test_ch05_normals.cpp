@@ -117,7 +117,7 @@ TEST_CASE("Chapter 5: splitting a face changes N_U but not N_V or N_theta", "[ch
     CHECK(angleBetween(a.normalEquallyWeighted(), b.normalEquallyWeighted()) > 0.1);
 }
 
-TEST_CASE("Chapter 5: N_S is exactly radial on sphere-inscribed meshes; the others only nearly", "[ch05]")
+TEST_CASE("Chapter 5: N_S is exactly radial on sphere-inscribed meshes, the others only nearly", "[ch05]")
 {
     for (const Mesh& m : {generate::icosphere(5), jitteredInscribedSphere()}) {
         double worstSphere = 0.0, worstEqual = 0.0;

@@ -75,7 +75,7 @@ TEST_CASE("Coding 2: boundary halfedges have cotan 0, interior ones match the an
     for (HalfEdge h : octahedron.halfedges()) CHECK(h.cotan() == Approx(1.0 / std::sqrt(3.0)));
 }
 
-TEST_CASE("Coding 3: face areas of known triangles; boundary faces have area 0", "[ch06][coding3]")
+TEST_CASE("Coding 3: face areas of known triangles, and boundary faces have area 0", "[ch06][coding3]")
 {
     CHECK(test::singleTriangle().face(0).area() == Approx(0.5));
     // A 3-4-5 right triangle tilted in space: area 6.

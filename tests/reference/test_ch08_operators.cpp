@@ -97,7 +97,7 @@ TEST_CASE("d1: row f is +1 at edges whose halfedge 2e lies in f, -1 at those who
     }
 }
 
-TEST_CASE("d0 of a function is its difference along each edge; d1 of a 1-form its circulation", "[ch08][dec]")
+TEST_CASE("d0 of a function is its difference along each edge, d1 of a 1-form its circulation", "[ch08][dec]")
 {
     const Mesh m = generate::torus(2.0, 0.5, 9, 7);
     SparseMatrix<double> d0, d1;
