@@ -27,6 +27,7 @@ if(DEC_HAVE_SOLUTIONS)
   dec_add_test_suite(test_reference reference)
   if(TARGET test_reference)
     dec_link_exercises(test_reference reference)
+    target_include_directories(test_reference PRIVATE ${CMAKE_SOURCE_DIR}/grader)  # checks/IndependentHomology.h
   endif()
 endif()
 # tests/viewer: the viewer core without a GL context; viewer/screenshots: rendered frames (Xvfb).

@@ -3,6 +3,8 @@
 // curvature normal as the gradient of the area (½ N × (c − b) per face, no cotangents) and the
 // sphere-inscribed normal by Max's weights.
 
+#include "MessageText.h"
+
 #include <grader/Check.h>
 
 #include <cmath>
@@ -12,18 +14,6 @@
 
 namespace dec::grader {
 namespace {
-
-std::string fmt(double x, int digits = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(digits) << x;
-    return s.str();
-}
-
-std::string fmt(const Vector3& v)
-{
-    return "(" + fmt(v.x(), 4) + ", " + fmt(v.y(), 4) + ", " + fmt(v.z(), 4) + ")";
-}
 
 double angleBetween(const Vector3& a, const Vector3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 

@@ -4,6 +4,8 @@
 // Laplacian assembled per corner); the generic matrix_expression check covers symmetry, the
 // kernel, definiteness and the sparsity pattern through the operators "L" and "M".
 
+#include "MessageText.h"
+
 #include <grader/Check.h>
 #include <grader/Random.h>
 
@@ -16,13 +18,6 @@
 
 namespace dec::grader {
 namespace {
-
-std::string fmt(double x, int digits = 6)
-{
-    std::ostringstream s;
-    s << std::setprecision(digits) << x;
-    return s.str();
-}
 
 double degrees(double radians) { return radians * 180.0 / PI; }
 

@@ -5,6 +5,8 @@
 
 #include "ch07_inputs.h"
 
+#include "MessageText.h"
+
 #include <grader/Check.h>
 
 #include <dec/Distortion.h>
@@ -17,23 +19,6 @@
 
 namespace dec::grader {
 namespace {
-
-std::string num(double x)
-{
-    std::ostringstream s;
-    s.precision(6);
-    s << x;
-    return s.str();
-}
-
-std::string num(Complex z)
-{
-    if (z.imag() == 0.0) return num(z.real());
-    std::ostringstream s;
-    s.precision(6);
-    s << z.real() << (z.imag() < 0 ? " - " : " + ") << std::abs(z.imag()) << "i";
-    return s.str();
-}
 
 // ---- Coding 8: the conformal energy ----------------------------------------------------
 
@@ -96,8 +81,8 @@ CheckOutcome energyDirichlet(const CheckInput& in, const MeshRun& run)
             const double got = E.coeff(r, c).real();
             if (std::abs(got + w) > tol)
                 return CheckOutcome::fail("E_C(" + std::to_string(r) + ", " + std::to_string(c) + ") for edge " +
-                                          std::to_string(e.index()) + " has real part " + num(got) +
-                                          ", but the Dirichlet energy ½ zᴴ L z puts −¼ (cot α + cot β) = " + num(-w) +
+                                          std::to_string(e.index()) + " has real part " + fmt(got) +
+                                          ", but the Dirichlet energy ½ zᴴ L z puts −¼ (cot α + cot β) = " + fmt(-w) +
                                           " there." + ratioHint(got, -w));
         }
     }
@@ -106,9 +91,9 @@ CheckOutcome energyDirichlet(const CheckInput& in, const MeshRun& run)
         const double got = E.coeff(i, i).real(), want = diagonal[static_cast<std::size_t>(i)];
         if (std::abs(got - want) > tol)
             return CheckOutcome::fail("E_C(" + std::to_string(i) + ", " + std::to_string(i) + ") has real part " +
-                                      num(got) +
+                                      fmt(got) +
                                       ", but the Dirichlet part needs ¼ Σ (cot α + cot β) over the edges at vertex " +
-                                      std::to_string(i) + " = " + num(want) + "." + ratioHint(got, want));
+                                      std::to_string(i) + " = " + fmt(want) + "." + ratioHint(got, want));
     }
     return CheckOutcome::pass("real part equals half the cotan Laplacian");
 }
@@ -134,12 +119,12 @@ CheckOutcome energyArea(const CheckInput& in, const MeshRun& run)
                       "a→b is their flip.";
             else if (std::abs(std::abs(got) - 0.25) > tol)
                 why = " The area term has the wrong factor: each boundary edge contributes ±ı/4, here it is " +
-                      num(got) + "ı.";
+                      fmt(got) + "ı.";
             return CheckOutcome::fail(
                 "boundary edge " + std::to_string(h.edge().index()) + " from vertex " + std::to_string(a) + " to " +
                 std::to_string(b) + " (counter-clockwise): E_C(" + std::to_string(a) + ", " + std::to_string(b) +
-                ") = " + num(E.coeff(a, b)) + " and E_C(" + std::to_string(b) + ", " + std::to_string(a) +
-                ") = " + num(E.coeff(b, a)) + "; their imaginary parts must be +1/4 and −1/4." + why);
+                ") = " + fmt(E.coeff(a, b)) + " and E_C(" + std::to_string(b) + ", " + std::to_string(a) +
+                ") = " + fmt(E.coeff(b, a)) + "; their imaginary parts must be +1/4 and −1/4." + why);
         }
     }
     for (Edge e : mesh.edges()) {
@@ -147,14 +132,14 @@ CheckOutcome energyArea(const CheckInput& in, const MeshRun& run)
         const int i = e.halfedge().vertex().index(), j = e.halfedge().tipVertex().index();
         if (std::abs(E.coeff(i, j).imag()) > tol)
             return CheckOutcome::fail(
-                "E_C(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(E.coeff(i, j)) +
+                "E_C(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + fmt(E.coeff(i, j)) +
                 " for interior edge " + std::to_string(e.index()) +
                 ": only boundary edges carry the signed-area term, so its imaginary part must be 0.");
     }
     for (Vertex v : mesh.vertices())
         if (std::abs(E.coeff(v.index(), v.index()).imag()) > tol)
             return CheckOutcome::fail("E_C(" + std::to_string(v.index()) + ", " + std::to_string(v.index()) +
-                                      ") = " + num(E.coeff(v.index(), v.index())) +
+                                      ") = " + fmt(E.coeff(v.index(), v.index())) +
                                       ": the diagonal of a Hermitian matrix is real (z̄_a z_a − z̄_a z_a = 0).");
     return CheckOutcome::pass("±ı/4 on the boundary edges, real elsewhere");
 }
@@ -193,13 +178,13 @@ CheckOutcome energyFlatIdentity(const CheckInput& in, const MeshRun& run)
         return CheckOutcome::fail(
             "for the identity map z = x + iy of this flat disk, (E_C z) at vertex " + std::to_string(worst) +
             (mesh.vertex(static_cast<int>(worst)).onBoundary() ? " (on the boundary)" : " (interior)") + " is " +
-            num(Ez[worst]) + ", but a conformal map has zero conformal energy, so E_C z = 0 everywhere.");
+            fmt(Ez[worst]) + ", but a conformal map has zero conformal energy, so E_C z = 0 everywhere.");
     const double area = planarArea(mesh);
     const double mirrored = (z.conjugate().adjoint() * E * z.conjugate())(0, 0).real();
     if (std::abs(mirrored - 2.0 * area) > in.tolerance * area)
-        return CheckOutcome::fail("for the mirror image z̄ = x − iy, z̄ᴴ E_C z̄ = " + num(mirrored) +
-                                  ", but E_D − A = area − (−area) = " + num(2.0 * area) +
-                                  ": the energy is off by the factor " + num(mirrored / (2.0 * area)) + ".");
+        return CheckOutcome::fail("for the mirror image z̄ = x − iy, z̄ᴴ E_C z̄ = " + fmt(mirrored) +
+                                  ", but E_D − A = area − (−area) = " + fmt(2.0 * area) +
+                                  ": the energy is off by the factor " + fmt(mirrored / (2.0 * area)) + ".");
     return CheckOutcome::pass("E_C z = 0 for z = x + iy, and 2·area for its mirror image");
 }
 
@@ -258,8 +243,8 @@ CheckOutcome residualValues(const CheckInput& in, const MeshRun& run, const std:
                 " It uses xᵀ A x; for complex vectors the Rayleigh quotient needs the conjugate transpose xᴴ A x "
                 "(x.adjoint()).";
         return CheckOutcome::fail("for the " + vectorName(k) + ", entry " + std::to_string(i) +
-                                  " of residual(A, x) is " + num(r(i, 0)) + ", but A x − (xᴴ A x) x has " +
-                                  num(expected(i, 0)) + " there (matrix " + kind + ")." + why);
+                                  " of residual(A, x) is " + fmt(r(i, 0)) + ", but A x − (xᴴ A x) x has " +
+                                  fmt(expected(i, 0)) + " there (matrix " + kind + ")." + why);
     }
     return CheckOutcome::pass();
 }
@@ -322,11 +307,11 @@ EigenFacts factsFor(const CheckInput& in, const MeshRun& run, bool needSpectrum)
 std::string eigenvectorProblem(const EigenFacts& f)
 {
     if (std::abs(f.norm - 1.0) > 1e-6)
-        return "the result has norm " + num(f.norm) +
+        return "the result has norm " + fmt(f.norm) +
                "; smallestEig returns a unit vector (normalize y after every solve, y ← y / |y|).";
     if (!(f.residual <= f.threshold))
-        return "the result is not an eigenvector: ‖A y − (yᴴ A y) y‖ = " + num(f.residual) +
-               ", more than the tolerance " + num(f.threshold) +
+        return "the result is not an eigenvector: ‖A y − (yᴴ A y) y‖ = " + fmt(f.residual) +
+               ", more than the tolerance " + fmt(f.threshold) +
                " (relative to the largest entry of A). Iterate until the residual is below the tolerance.";
     return {};
 }
@@ -336,7 +321,7 @@ CheckOutcome smallestEigEigenvector(const CheckInput& in, const MeshRun& run)
     const EigenFacts f = factsFor(in, run, false);
     const std::string problem = eigenvectorProblem(f);
     if (!problem.empty()) return CheckOutcome::fail(problem);
-    return CheckOutcome::pass("unit eigenvector, yᴴAy = " + num(f.rayleigh) + ", residual " + num(f.residual));
+    return CheckOutcome::pass("unit eigenvector, yᴴAy = " + fmt(f.rayleigh) + ", residual " + fmt(f.residual));
 }
 
 CheckOutcome smallestEigNontrivial(const CheckInput& in, const MeshRun& run)
@@ -347,7 +332,7 @@ CheckOutcome smallestEigNontrivial(const CheckInput& in, const MeshRun& run)
     if (f.meanTimesRootN > 1e-8) {
         const double cosine = f.meanTimesRootN / f.norm;
         return CheckOutcome::fail(
-            "⟨y, 1⟩ / √n = " + num(f.meanTimesRootN) +
+            "⟨y, 1⟩ / √n = " + fmt(f.meanTimesRootN) +
             (cosine > 0.99 ? " (y is the constant vector, eigenvalue 0)" : "") +
             ": the result must be orthogonal to the constants. Subtract the mean of y after every solve (Coding 11).");
     }
@@ -358,13 +343,13 @@ CheckOutcome smallestEigNontrivial(const CheckInput& in, const MeshRun& run)
                f.spectrum[static_cast<std::size_t>(rank)] < f.rayleigh - 1e-9 * std::abs(lambda1))
             ++rank;
         return CheckOutcome::fail(
-            "the result is an eigenvector of eigenvalue yᴴ A y = " + num(f.rayleigh) + " (number " +
+            "the result is an eigenvector of eigenvalue yᴴ A y = " + fmt(f.rayleigh) + " (number " +
             std::to_string(rank) +
             " in ascending order), but the smallest eigenvalue on vectors orthogonal to the constants is " +
-            num(lambda1) +
+            fmt(lambda1) +
             ". The inverse power method converges to the smallest one: solve with A, do not multiply by it.");
     }
-    return CheckOutcome::pass("yᴴAy = " + num(f.rayleigh) + " = λ₁, ⟨y, 1⟩ ≈ 0");
+    return CheckOutcome::pass("yᴴAy = " + fmt(f.rayleigh) + " = λ₁, ⟨y, 1⟩ ≈ 0");
 }
 
 CheckOutcome smallestEigFactorOnce(const CheckInput& in, const MeshRun& run)
@@ -391,7 +376,7 @@ CheckOutcome smallestEigGivesUp(const CheckInput& in, const MeshRun& run)
     return CheckOutcome::fail(
         "with maxIterations = " + std::to_string(maxIterations) +
         " on a matrix whose two smallest nontrivial eigenvalues differ by 1e-6, smallestEig returned a vector with "
-        "residual " + num(f.residual) + " (tolerance " + num(f.threshold) +
+        "residual " + fmt(f.residual) + " (tolerance " + fmt(f.threshold) +
         ") instead of throwing LinearAlgebraError: a result that is not an eigenvector must not be returned.");
 }
 
@@ -415,7 +400,7 @@ std::string flatteningProblem(const MeshRun& run, const std::vector<Vector2>& uv
     double spread = 0.0;
     for (const Vector2& t : uv) spread = std::max(spread, (t - uv[0]).norm());
     if (!(spread > 0.0))
-        return "every vertex got the same texture coordinate " + num(uv[0].x()) + ", " + num(uv[0].y()) +
+        return "every vertex got the same texture coordinate " + fmt(uv[0].x()) + ", " + fmt(uv[0].y()) +
                ": the map collapsed to a point.";
     return {};
 }
@@ -446,8 +431,8 @@ CheckOutcome flatteningSimilarity(const CheckInput& in, const MeshRun& run)
     for (const Vector3& p : mesh.position) xy.emplace_back(p.x(), p.y());
     const SimilarityFit fit = fitSimilarity(xy, uv);
     if (fit.relativeMaxError() <= in.tolerance)
-        return CheckOutcome::pass("a similarity with scale " + num(std::abs(fit.a)) + " and rotation " +
-                                  num(std::arg(fit.a)) + " rad, relative error " + num(fit.relativeMaxError()));
+        return CheckOutcome::pass("a similarity with scale " + fmt(std::abs(fit.a)) + " and rotation " +
+                                  fmt(std::arg(fit.a)) + " rad, relative error " + fmt(fit.relativeMaxError()));
     std::vector<Vector2> mirrored;
     for (const Vector2& t : uv) mirrored.emplace_back(t.x(), -t.y());
     std::string why;
@@ -459,9 +444,9 @@ CheckOutcome flatteningSimilarity(const CheckInput& in, const MeshRun& run)
         why = kCollinearWhy;
     return CheckOutcome::fail(
         "a flat disk must be flattened to itself up to rotation, uniform scale and translation, but vertex " +
-        std::to_string(fit.worstPoint) + " lands " + num(fit.maxError) +
-        " away from where the best such map puts it (" + num(fit.relativeMaxError()) +
-        " of the map's size; tolerance " + num(in.tolerance) + ")." + why);
+        std::to_string(fit.worstPoint) + " lands " + fmt(fit.maxError) +
+        " away from where the best such map puts it (" + fmt(fit.relativeMaxError()) +
+        " of the map's size; tolerance " + fmt(in.tolerance) + ")." + why);
 }
 
 CheckOutcome flatteningOrientation(const CheckInput&, const MeshRun& run)
@@ -509,18 +494,18 @@ CheckOutcome flatteningDistortion(const CheckInput& in, const MeshRun& run)
     const DistortionSummary d = summarizeDistortion(mesh, map);
     const double maxMean = in.params.at("max_mean").get<double>();
     const double maxWorst = in.params.value("max", std::numeric_limits<double>::infinity());
-    const std::string figures = "mean quasi-conformal distortion " + num(d.meanDistortion) +
-                                " (area-weighted; 1 is conformal), worst " + num(d.maxDistortion) + " at face " +
+    const std::string figures = "mean quasi-conformal distortion " + fmt(d.meanDistortion) +
+                                " (area-weighted; 1 is conformal), worst " + fmt(d.maxDistortion) + " at face " +
                                 std::to_string(d.worstFace);
     if (d.flippedFaces > 0)
         return CheckOutcome::fail(std::to_string(d.flippedFaces) + " triangles are flipped or collapsed (first: face " +
                                   std::to_string(d.firstFlippedFace) + "), so the map is not conformal there.");
     if (d.meanDistortion > maxMean)
-        return CheckOutcome::fail(figures + "; a conformal flattening of this mesh stays below " + num(maxMean) +
+        return CheckOutcome::fail(figures + "; a conformal flattening of this mesh stays below " + fmt(maxMean) +
                                   " (the ratio of the singular values of each triangle's map).");
     if (d.maxDistortion > maxWorst)
         return CheckOutcome::fail(figures + "; no triangle of a conformal flattening of this mesh exceeds " +
-                                  num(maxWorst) + ".");
+                                  fmt(maxWorst) + ".");
     return CheckOutcome::pass(figures);
 }
 

@@ -6,6 +6,9 @@
 
 #include "../tasks/ch08_inputs.h"
 
+#include "IndependentHomology.h"
+#include "MessageText.h"
+
 #include <grader/Check.h>
 
 #include <dec/OneForms.h>
@@ -22,21 +25,6 @@ namespace dec::grader {
 namespace {
 
 // ---- small helpers -------------------------------------------------------------------------------
-
-std::string num(double x)
-{
-    std::ostringstream s;
-    s.precision(6);
-    s << x;
-    return s.str();
-}
-
-std::string edgeName(Edge e)
-{
-    const HalfEdge h = e.halfedge();
-    return "edge " + std::to_string(e.index()) + " (vertex " + std::to_string(h.vertex().index()) + " -> " +
-           std::to_string(h.tipVertex().index()) + ")";
-}
 
 double maxAbs(const DenseVector<double>& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -196,82 +184,6 @@ double closednessScale(const Mesh& m, const DenseVector<double>& w)
 // Star1 on |w| and |v|: a positive scale for inner products even where star1 has negative entries.
 double absEnergy(const Mesh& m, const DenseVector<double>& w) { return w.cwiseAbs2().dot(star1Diagonal(m).cwiseAbs()); }
 
-// A primal homology basis found independently of the code under test: a dual spanning tree over all
-// dual edges, a primal tree avoiding the edges it crosses, and one loop per leftover edge.
-std::vector<std::vector<HalfEdge>> primalHomologyBasis(const Mesh& m)
-{
-    std::vector<char> crossed(static_cast<std::size_t>(m.nEdges()), 0),
-        faceSeen(static_cast<std::size_t>(m.nFaces()), 0);
-    std::queue<Face> faces;
-    faceSeen[0] = 1;
-    faces.push(m.face(0));
-    while (!faces.empty()) {
-        const Face f = faces.front();
-        faces.pop();
-        for (HalfEdge h : f.halfedges()) {
-            const Face g = h.flip().face();
-            if (g.isBoundary() || faceSeen[static_cast<std::size_t>(g.index())]) continue;
-            faceSeen[static_cast<std::size_t>(g.index())] = 1;
-            crossed[static_cast<std::size_t>(h.edge().index())] = 1;
-            faces.push(g);
-        }
-    }
-    std::vector<HalfEdge> parent(static_cast<std::size_t>(m.nVertices()));
-    std::vector<int> depth(static_cast<std::size_t>(m.nVertices()), -1);
-    std::queue<Vertex> vertices;
-    depth[0] = 0;
-    vertices.push(m.vertex(0));
-    while (!vertices.empty()) {
-        const Vertex v = vertices.front();
-        vertices.pop();
-        for (HalfEdge h : v.outgoing()) {
-            const Vertex w = h.tipVertex();
-            if (depth[static_cast<std::size_t>(w.index())] >= 0 || crossed[static_cast<std::size_t>(h.edge().index())])
-                continue;
-            depth[static_cast<std::size_t>(w.index())] = depth[static_cast<std::size_t>(v.index())] + 1;
-            parent[static_cast<std::size_t>(w.index())] = h;
-            vertices.push(w);
-        }
-    }
-    std::vector<std::vector<HalfEdge>> loops;
-    for (Edge e : m.edges()) {
-        const HalfEdge h = e.halfedge();
-        const bool inTree = parent[static_cast<std::size_t>(h.tipVertex().index())] == h ||
-                            parent[static_cast<std::size_t>(h.vertex().index())] == h.flip();
-        if (crossed[static_cast<std::size_t>(e.index())] || inTree) continue;
-        Vertex b = h.tipVertex(), a = h.vertex();
-        std::vector<HalfEdge> loop{h}, down;
-        while (b != a) {
-            if (depth[static_cast<std::size_t>(b.index())] >= depth[static_cast<std::size_t>(a.index())]) {
-                const HalfEdge up = parent[static_cast<std::size_t>(b.index())].flip();
-                loop.push_back(up);
-                b = up.tipVertex();
-            } else {
-                down.push_back(parent[static_cast<std::size_t>(a.index())]);
-                a = down.back().vertex();
-            }
-        }
-        loop.insert(loop.end(), down.rbegin(), down.rend());
-        loops.push_back(loop);
-    }
-    return loops;
-}
-
-// A dual loop read as a primal 1-chain: +1 per crossing along a dual edge, -1 against.
-DenseVector<double> loopChain(const Mesh& m, const DualLoop& loop)
-{
-    DenseVector<double> c = DenseVector<double>::Zero(m.nEdges());
-    for (HalfEdge h : loop) c[h.edge().index()] += orientationSign(h);
-    return c;
-}
-
-double integratePrimal(const std::vector<HalfEdge>& loop, const DenseVector<double>& w)
-{
-    double s = 0.0;
-    for (HalfEdge h : loop) s += orientationSign(h) * w[h.edge().index()];
-    return s;
-}
-
 // Fails unless there are 2g loops (or forms).
 std::string countProblem(const Mesh& m, std::size_t count, const char* what)
 {
@@ -296,7 +208,7 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
             for (SparseMatrix<double>::InnerIterator it(imaginary, k); it; ++it)
                 if (std::abs(it.value()) > in.tolerance)
                     return CheckOutcome::fail(op + "<Complex>(" + std::to_string(it.row()) + ", " +
-                                              std::to_string(it.col()) + ") has imaginary part " + num(it.value()) +
+                                              std::to_string(it.col()) + ") has imaginary part " + fmt(it.value()) +
                                               ": the operators' entries are real for every T");
         A = C.real();
     } else {
@@ -314,7 +226,7 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
             for (SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
                 if (it.value() != 0.0 && !expectedAt(static_cast<int>(it.row()), static_cast<int>(it.col())))
                     return name + "(" + std::to_string(it.row()) + ", " + std::to_string(it.col()) +
-                           ") = " + num(it.value()) + " where the matrix must be zero";
+                           ") = " + fmt(it.value()) + " where the matrix must be zero";
         return {};
     };
     std::string problem;
@@ -330,7 +242,7 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
             const double a = A.coeff(e.index(), tail), b = A.coeff(e.index(), tip);
             if (a != -1.0 || b != 1.0)
                 return CheckOutcome::fail(
-                    name + " row " + std::to_string(e.index()) + " has " + num(a) + " at the tail and " + num(b) +
+                    name + " row " + std::to_string(e.index()) + " has " + fmt(a) + " at the tail and " + fmt(b) +
                     " at the tip of " + edgeName(e) + "; it must be -1 at the tail and +1 at the tip" +
                     (a == 1.0 && b == -1.0 ? " (this edge is oriented backwards: use e.halfedge())" : ""));
         }
@@ -351,8 +263,8 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
                 if (got != want)
                     return CheckOutcome::fail(
                         name + "(" + std::to_string(f.index()) + ", " + std::to_string(h.edge().index()) +
-                        ") = " + num(got) + " but face " + std::to_string(f.index()) + " runs " +
-                        (want > 0 ? "along " : "against ") + edgeName(h.edge()) + ": it must be " + num(want));
+                        ") = " + fmt(got) + " but face " + std::to_string(f.index()) + " runs " +
+                        (want > 0 ? "along " : "against ") + edgeName(h.edge()) + ": it must be " + fmt(want));
             }
         return CheckOutcome::pass();
     }
@@ -393,8 +305,8 @@ CheckOutcome operatorEntries(const CheckInput& in, const MeshRun& run)
                 extra = " (you have its reciprocal)";
             else if (std::abs(got - 2.0 * want) < 1e-9 * std::abs(want))
                 extra = " (twice the right value: the 1/2?)";
-            return CheckOutcome::fail(name + "(" + std::to_string(i) + ", " + std::to_string(i) + ") = " + num(got) +
-                                      " but " + describe(i) + " is " + num(want) + extra);
+            return CheckOutcome::fail(name + "(" + std::to_string(i) + ", " + std::to_string(i) + ") = " + fmt(got) +
+                                      " but " + describe(i) + " is " + fmt(want) + extra);
         }
     }
     return CheckOutcome::pass();
@@ -437,9 +349,9 @@ CheckOutcome hodgeExact(const CheckInput& in, const MeshRun& run)
     const Eigen::Index v = argMaxAbs(residual);
     if (std::abs(residual[v]) > in.tolerance * reference)
         return CheckOutcome::fail("alpha does not solve d0^T star1 d0 alpha = d0^T star1 omega: at vertex " +
-                                  std::to_string(v) + " the two sides differ by " + num(residual[v]) +
-                                  " (their terms are up to " + num(reference) + ")");
-    return CheckOutcome::pass("relative residual " + num(maxAbs(residual) / reference));
+                                  std::to_string(v) + " the two sides differ by " + fmt(residual[v]) +
+                                  " (their terms are up to " + fmt(reference) + ")");
+    return CheckOutcome::pass("relative residual " + fmt(maxAbs(residual) / reference));
 }
 
 CheckOutcome hodgeCoexact(const CheckInput& in, const MeshRun& run)
@@ -452,9 +364,9 @@ CheckOutcome hodgeCoexact(const CheckInput& in, const MeshRun& run)
     const Eigen::Index f = argMaxAbs(residual);
     if (std::abs(residual[f]) > in.tolerance * reference)
         return CheckOutcome::fail("beta does not solve d1 star1^-1 d1^T star2 beta = d1 omega: on face " +
-                                  std::to_string(f) + " d(delta beta) differs from d(omega) by " + num(residual[f]) +
-                                  " (omega's circulations add terms up to " + num(reference) + ")");
-    return CheckOutcome::pass("relative residual " + num(maxAbs(residual) / reference));
+                                  std::to_string(f) + " d(delta beta) differs from d(omega) by " + fmt(residual[f]) +
+                                  " (omega's circulations add terms up to " + fmt(reference) + ")");
+    return CheckOutcome::pass("relative residual " + fmt(maxAbs(residual) / reference));
 }
 
 CheckOutcome hodgeHarmonic(const CheckInput& in, const MeshRun& run)
@@ -464,21 +376,21 @@ CheckOutcome hodgeHarmonic(const CheckInput& in, const MeshRun& run)
     const DenseVector<double> rest = r.omega - r.exact - r.coexact - r.harmonic;
     const Eigen::Index e = argMaxAbs(rest);
     if (std::abs(rest[e]) > in.tolerance * r.scale)
-        return CheckOutcome::fail("omega - d alpha - delta beta - gamma is " + num(rest[e]) + " on " +
+        return CheckOutcome::fail("omega - d alpha - delta beta - gamma is " + fmt(rest[e]) + " on " +
                                   edgeName(m.edge(static_cast<int>(e))) +
                                   ": gamma must be exactly what the exact and coexact parts leave of omega");
     const DenseVector<double> curl = applyD1(m, r.harmonic), div = coclosedness(m, r.harmonic);
     const double divScale = coclosednessScale(m, r.omega), curlScale = closednessScale(m, r.omega);
     if (maxAbs(curl) > in.tolerance * curlScale)
-        return CheckOutcome::fail("the harmonic part is not closed: d1 gamma is " + num(curl[argMaxAbs(curl)]) +
+        return CheckOutcome::fail("the harmonic part is not closed: d1 gamma is " + fmt(curl[argMaxAbs(curl)]) +
                                   " on face " + std::to_string(argMaxAbs(curl)));
     if (maxAbs(div) > in.tolerance * divScale)
         return CheckOutcome::fail("the harmonic part is not co-closed: d0^T star1 gamma is " +
-                                  num(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)));
+                                  fmt(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)));
     // Without handles or holes (2g + b - 1 = 0 on a connected surface) there is no harmonic part.
     const int dimension = m.isClosed() ? 2 * m.genus() : 2 * m.genus() + m.nBoundaryLoops() - 1;
     if (dimension == 0 && maxAbs(r.harmonic) > in.tolerance * r.scale)
-        return CheckOutcome::fail("this surface has no harmonic 1-forms, but gamma reaches " + num(maxAbs(r.harmonic)) +
+        return CheckOutcome::fail("this surface has no harmonic 1-forms, but gamma reaches " + fmt(maxAbs(r.harmonic)) +
                                   " on " + edgeName(m.edge(static_cast<int>(argMaxAbs(r.harmonic)))));
     if (dimension > 0 && absEnergy(m, r.harmonic) < 1e-8 * absEnergy(m, r.omega))
         return CheckOutcome::fail("gamma is zero, but a random 1-form on a surface with " + std::to_string(dimension) +
@@ -503,8 +415,8 @@ CheckOutcome hodgeOrthogonal(const CheckInput& in, const MeshRun& run)
         const double product = p.a.dot(star1.cwiseProduct(p.b));
         if (std::abs(product) > in.tolerance * energy)
             return CheckOutcome::fail(std::string("the ") + p.name +
-                                      " parts are not orthogonal: their star1 inner product is " + num(product) +
-                                      " (omega's energy " + num(energy) + ")");
+                                      " parts are not orthogonal: their star1 inner product is " + fmt(product) +
+                                      " (omega's energy " + fmt(energy) + ")");
     }
     return CheckOutcome::pass();
 }
@@ -697,18 +609,13 @@ CheckOutcome generatorsBasis(const CheckInput&, const MeshRun& run)
     if (!count.empty()) return CheckOutcome::fail(count);
     if (g.loops.empty()) return CheckOutcome::pass();
     const auto primal = primalHomologyBasis(m);
-    DenseMatrix<double> M(static_cast<Eigen::Index>(primal.size()), static_cast<Eigen::Index>(g.loops.size()));
-    for (std::size_t j = 0; j < g.loops.size(); ++j) {
-        const DenseVector<double> chain = loopChain(m, g.loops[j]);
-        for (std::size_t i = 0; i < primal.size(); ++i)
-            M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = integratePrimal(primal[i], chain);
-    }
+    const DenseMatrix<double> M = intersectionMatrix(m, primal, g.loops);
     const double det = M.rows() == M.cols() ? M.determinant() : 0.0;
     if (std::abs(std::abs(det) - 1.0) > 1e-9)
         return CheckOutcome::fail(
             "the generators are not a basis of the homology: their intersection numbers with a basis of primal loops "
             "have determinant " +
-            num(det) +
+            fmt(det) +
             " (a basis gives +-1; 0 means some generator is contractible or "
             "repeats another)");
     return CheckOutcome::pass();
@@ -729,9 +636,9 @@ CheckOutcome closedForms(const CheckInput&, const MeshRun& run)
         const DenseVector<double> curl = applyD1(m, forms[i]);
         if (maxAbs(curl) != 0.0)
             return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is not closed: d1 of it is " +
-                                      num(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)) +
+                                      fmt(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)) +
                                       " (mind the orientation of each crossing)");
-        const DenseVector<double> chain = loopChain(m, g.loops[i]);
+        const DenseVector<double> chain = dualLoopChain(m, g.loops[i]);
         if ((forms[i] + chain).cwiseAbs().maxCoeff() == 0.0 && maxAbs(chain) > 0.0)
             return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) +
                                       " has the opposite sign everywhere: +1 goes on edges "
@@ -739,8 +646,8 @@ CheckOutcome closedForms(const CheckInput&, const MeshRun& run)
         for (Edge e : m.edges())
             if (forms[i][e.index()] != chain[e.index()])
                 return CheckOutcome::fail("the 1-form of generator " + std::to_string(i) + " is " +
-                                          num(forms[i][e.index()]) + " on " + edgeName(e) +
-                                          ", which the loop crosses " + num(chain[e.index()]) +
+                                          fmt(forms[i][e.index()]) + " on " + edgeName(e) +
+                                          ", which the loop crosses " + fmt(chain[e.index()]) +
                                           " time(s) along its dual edge (net)");
     }
     return CheckOutcome::pass();
@@ -771,7 +678,7 @@ CheckOutcome harmonicClosed(const CheckInput& in, const MeshRun& run)
         const DenseVector<double> curl = applyD1(m, b.forms[i]);
         if (maxAbs(curl) > in.tolerance * closednessScale(m, b.forms[i]))
             return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not closed: d1 of it is " +
-                                      num(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)));
+                                      fmt(curl[argMaxAbs(curl)]) + " on face " + std::to_string(argMaxAbs(curl)));
     }
     return CheckOutcome::pass();
 }
@@ -785,7 +692,7 @@ CheckOutcome harmonicCoclosed(const CheckInput& in, const MeshRun& run)
         const DenseVector<double> div = coclosedness(m, b.forms[i]);
         if (maxAbs(div) > in.tolerance * coclosednessScale(m, b.forms[i]))
             return CheckOutcome::fail("harmonic form " + std::to_string(i) + " is not co-closed: d0^T star1 of it is " +
-                                      num(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)) +
+                                      fmt(div[argMaxAbs(div)]) + " at vertex " + std::to_string(argMaxAbs(div)) +
                                       " (was its exact part d0 alpha subtracted?)");
     }
     return CheckOutcome::pass();
@@ -809,9 +716,9 @@ CheckOutcome harmonicIndependent(const CheckInput& in, const MeshRun& run)
     const double limit = in.params.value("max_condition", 1e6);
     if (!(lo > 0.0) || hi / lo > limit)
         return CheckOutcome::fail(
-            "the Gram matrix of the harmonic forms (star1 inner products) has eigenvalues from " + num(lo) + " to " +
-            num(hi) + ": the forms are (nearly) linearly dependent, not a basis (condition limit " + num(limit) + ")");
-    return CheckOutcome::pass("Gram condition number " + num(hi / lo));
+            "the Gram matrix of the harmonic forms (star1 inner products) has eigenvalues from " + fmt(lo) + " to " +
+            fmt(hi) + ": the forms are (nearly) linearly dependent, not a basis (condition limit " + fmt(limit) + ")");
+    return CheckOutcome::pass("Gram condition number " + fmt(hi / lo));
 }
 
 CheckOutcome harmonicFactorOnce(const CheckInput&, const MeshRun& run)
@@ -836,8 +743,8 @@ CheckOutcome gaussBonnet(const CheckInput& in, const MeshRun& run)
     const Mesh& m = *run.mesh;
     const double total = curvatureOf(run).sum(), want = 2.0 * PI * m.eulerCharacteristic();
     if (std::abs(total - want) > in.tolerance * std::max(1.0, std::abs(want)))
-        return CheckOutcome::fail("the total Gauss curvature is " + num(total) + " but Gauss-Bonnet says 2 pi chi = " +
-                                  num(want) + " (chi = " + std::to_string(m.eulerCharacteristic()) + ")" +
+        return CheckOutcome::fail("the total Gauss curvature is " + fmt(total) + " but Gauss-Bonnet says 2 pi chi = " +
+                                  fmt(want) + " (chi = " + std::to_string(m.eulerCharacteristic()) + ")" +
                                   (m.isClosed() ? "" : "; boundary vertices count pi minus their angles"));
     return CheckOutcome::pass();
 }
@@ -851,8 +758,8 @@ CheckOutcome angleDefects(const CheckInput& in, const MeshRun& run)
         if (std::abs(K[v.index()] - want) > in.tolerance)
             return CheckOutcome::fail("vertex " + std::to_string(v.index()) +
                                       (v.onBoundary() ? " (on the boundary)" : "") + " has totalGaussCurvature " +
-                                      num(K[v.index()]) + " but its angle defect " + (v.onBoundary() ? "pi" : "2 pi") +
-                                      " - (sum of angles) is " + num(want));
+                                      fmt(K[v.index()]) + " but its angle defect " + (v.onBoundary() ? "pi" : "2 pi") +
+                                      " - (sum of angles) is " + fmt(want));
     }
     return CheckOutcome::pass();
 }
@@ -881,8 +788,8 @@ CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
             const double want = integrate(g.loops[static_cast<std::size_t>(i)], xi[static_cast<std::size_t>(j)]);
             if (std::abs(P(i, j) - want) > in.tolerance * std::max(1.0, scale))
                 return CheckOutcome::fail(
-                    "P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(P(i, j)) +
-                    " but dual basis form " + std::to_string(j) + " integrates to " + num(want) + " along generator " +
+                    "P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + fmt(P(i, j)) +
+                    " but dual basis form " + std::to_string(j) + " integrates to " + fmt(want) + " along generator " +
                     std::to_string(i) +
                     " (row = generator, column = basis form; sum orientationSign(h) * xi_j[edge(h)])");
         }
@@ -890,7 +797,7 @@ CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
         const Eigen::JacobiSVD<DenseMatrix<double>> svd(P);
         const double lo = svd.singularValues().minCoeff(), hi = svd.singularValues().maxCoeff();
         if (!(lo > 1e-8 * hi))
-            return CheckOutcome::fail("the period matrix is singular (singular values " + num(lo) + " to " + num(hi) +
+            return CheckOutcome::fail("the period matrix is singular (singular values " + fmt(lo) + " to " + fmt(hi) +
                                       ")");
     }
     return CheckOutcome::pass();
@@ -922,8 +829,8 @@ CheckOutcome connectionCells(const CheckInput& in, const MeshRun& run)
                 extra = " (the curvature's sign is flipped)";
             return CheckOutcome::fail("around vertex " + std::to_string(v.index()) +
                                       " (index k = " + std::to_string(k[v]) +
-                                      ", angle defect K = " + num(angleDefect(v)) + ") d0^T phi is " +
-                                      num(cells[v.index()]) + " but must be -K + 2 pi k = " + num(want) + extra);
+                                      ", angle defect K = " + fmt(angleDefect(v)) + ") d0^T phi is " +
+                                      fmt(cells[v.index()]) + " but must be -K + 2 pi k = " + fmt(want) + extra);
         }
     }
     return CheckOutcome::pass();
@@ -941,8 +848,8 @@ CheckOutcome connectionGenerators(const CheckInput& in, const MeshRun& run)
     for (std::size_t i = 0; i < g.loops.size(); ++i) {
         const double want = levicivitaHolonomy(g.loops[i]) + 2.0 * PI * turns[i], got = integrate(g.loops[i], phi);
         if (std::abs(got - want) > in.tolerance)
-            return CheckOutcome::fail("phi integrates to " + num(got) + " along generator " + std::to_string(i) +
-                                      " but its target is " + num(want) + " (generatorTargets[" + std::to_string(i) +
+            return CheckOutcome::fail("phi integrates to " + fmt(got) + " along generator " + std::to_string(i) +
+                                      " but its target is " + fmt(want) + " (generatorTargets[" + std::to_string(i) +
                                       "])");
     }
     return CheckOutcome::pass();
@@ -957,7 +864,7 @@ CheckOutcome connectionField(const CheckInput& in, const MeshRun& run)
     for (Face f : m.faces())
         if (std::abs(u[f].norm() - 1.0) > 1e-12)
             return CheckOutcome::fail("face " + std::to_string(f.index()) + " gets a vector of length " +
-                                      num(u[f].norm()) + " (unreached?)");
+                                      fmt(u[f].norm()) + " (unreached?)");
     // Trivial: transporting across every dual edge, not only the tree's, agrees with the neighbour.
     for (Edge e : m.edges()) {
         const HalfEdge h = e.halfedge();
@@ -966,7 +873,7 @@ CheckOutcome connectionField(const CheckInput& in, const MeshRun& run)
         if (std::abs(mismatch) > in.tolerance)
             return CheckOutcome::fail("the field is not consistent across " + edgeName(e) + ": transported from face " +
                                       std::to_string(h.flip().face().index()) + " it differs from face " +
-                                      std::to_string(h.face().index()) + "'s vector by " + num(mismatch) +
+                                      std::to_string(h.face().index()) + "'s vector by " + fmt(mismatch) +
                                       " rad, so the connection is not trivial");
     }
     return CheckOutcome::pass();
@@ -987,7 +894,7 @@ CheckOutcome connectionSmoothest(const CheckInput& in, const MeshRun& run)
     if (maxAbs(curl) > in.tolerance * scale)
         return CheckOutcome::fail(
             "phi is not the smoothest such connection: it has a part d1^T a in the null space of d0^T (on face " +
-            std::to_string(argMaxAbs(curl)) + " d1 star1^-1 phi = " + num(curl[argMaxAbs(curl)]) +
+            std::to_string(argMaxAbs(curl)) + " d1 star1^-1 phi = " + fmt(curl[argMaxAbs(curl)]) +
             "); build it from star1 d0 betaTilde and the harmonic dual forms only");
     return CheckOutcome::pass();
 }

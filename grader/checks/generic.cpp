@@ -10,6 +10,8 @@
 // and the edges —, edge_vertex or face_edge incidence) and shape (params.shape such as "VxV").
 // Operators are in mesh element order (vertex i is row i).
 
+#include "MessageText.h"
+
 #include <grader/Check.h>
 
 #include <Eigen/SparseCholesky>
@@ -206,13 +208,6 @@ std::string largestEntry(const CMatrix& m)
     return s.str();
 }
 
-std::string describe(double x)
-{
-    std::ostringstream s;
-    s << x;
-    return s.str();
-}
-
 // Positive semidefinite up to tol·‖A‖: dense eigenvalues for small A, else the inertia of an
 // LDLᵀ factorization of A + tol·‖A‖·I.
 CheckOutcome semidefinite(const CMatrix& A, const std::string& text, double tol, bool positive)
@@ -226,9 +221,9 @@ CheckOutcome semidefinite(const CMatrix& A, const std::string& text, double tol,
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eig(0.5 * (dense + dense.adjoint()), Eigen::EigenvaluesOnly);
         const double lowest = eig.eigenvalues().minCoeff();
         if (lowest < -tol * scale)
-            return CheckOutcome::fail(text + " has eigenvalue " + describe(sign * lowest) + ", so it is not " +
-                                      (positive ? "positive" : "negative") + " semidefinite (tolerance " + describe(tol * scale) + ")");
-        return CheckOutcome::pass("extreme eigenvalue " + describe(sign * lowest));
+            return CheckOutcome::fail(text + " has eigenvalue " + fmt(sign * lowest) + ", so it is not " +
+                                      (positive ? "positive" : "negative") + " semidefinite (tolerance " + fmt(tol * scale) + ")");
+        return CheckOutcome::pass("extreme eigenvalue " + fmt(sign * lowest));
     }
     CMatrix shifted = B;
     for (Eigen::Index i = 0; i < B.rows(); ++i) shifted.coeffRef(i, i) += tol * scale;
@@ -298,8 +293,8 @@ CheckOutcome evaluate(const CheckInput& in, const MeshRun& run)
     }
     if (property == "zero") {
         const double m = maxAbs(A);
-        if (m > tol) return CheckOutcome::fail(text + " must be zero, but its largest entry is " + largestEntry(A) + " (tolerance " + describe(tol) + ")");
-        return CheckOutcome::pass("largest |entry| " + describe(m));
+        if (m > tol) return CheckOutcome::fail(text + " must be zero, but its largest entry is " + largestEntry(A) + " (tolerance " + fmt(tol) + ")");
+        return CheckOutcome::pass("largest |entry| " + fmt(m));
     }
     if (property == "symmetric" || property == "hermitian") {
         if (A.rows() != A.cols()) return CheckOutcome::fail(text + " is not square");
@@ -316,7 +311,7 @@ CheckOutcome evaluate(const CheckInput& in, const MeshRun& run)
         Eigen::Index i = 0;
         const double m = r.cwiseAbs().maxCoeff(&i);
         if (m > tol * std::max(1.0, maxAbs(A)))
-            return CheckOutcome::fail("row " + std::to_string(i) + " of " + text + " sums to " + describe(std::abs(r[i])) +
+            return CheckOutcome::fail("row " + std::to_string(i) + " of " + text + " sums to " + fmt(std::abs(r[i])) +
                                       "; every row must sum to 0 (constants are in the kernel)");
         return CheckOutcome::pass();
     }

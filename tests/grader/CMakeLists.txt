@@ -18,7 +18,12 @@ target_include_directories(test_grader PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE
 target_compile_definitions(test_grader PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(test_grader PRIVATE Catch2::Catch2 dec_grader_engine $<TARGET_OBJECTS:dec_grader_checks>)
 add_dependencies(test_grader grade grade-selftest grade-runner-selftest grade-runner-student)
-catch_discover_tests(test_grader EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+# The [slow] tests each build a second tree: a high COST makes ctest start them first, so the
+# quick tests fill the other core instead of the slow ones running alone at the end.
+catch_discover_tests(test_grader TEST_SPEC "~[slow]" EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     PROPERTIES TIMEOUT 600)
+catch_discover_tests(test_grader TEST_SPEC "[slow]" EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                     PROPERTIES TIMEOUT 900 COST 1000)
 
 # Batch grading is tested with its own grader kit: the runner's tasks plus batch_tasks.cpp, and
 # no prebuilt runners (every runner a test needs is linked from the kit).

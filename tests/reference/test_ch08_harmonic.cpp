@@ -1,7 +1,7 @@
 // Chapter 8, Coding 18-19: closed 1-forms of generators and harmonic bases.
 
 #include "TestSupport.h"
-#include "test_ch08_homology.h"
+#include "checks/IndependentHomology.h"
 #include "test_ch08_meshes.h"
 
 #include <dec/HarmonicBases.h>
@@ -60,11 +60,11 @@ void checkHarmonicBases(const Mesh& m, int genus)
     CHECK(eig.eigenvalues().minCoeff() > 0.0);
     CHECK(eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff() < 1e4);
     // Each harmonic form keeps its closed form's periods: the intersection numbers with primal loops.
-    const auto primal = test::primalHomologyBasis(m);
-    const DenseMatrix<double> M = test::intersectionMatrix(primal, tc.generators, m.nEdges());
+    const auto primal = grader::primalHomologyBasis(m);
+    const DenseMatrix<double> M = grader::intersectionMatrix(m, primal, tc.generators);
     for (std::size_t i = 0; i < primal.size(); ++i)
         for (std::size_t j = 0; j < bases.size(); ++j)
-            CHECK(test::integratePrimal(primal[i], bases[j]) ==
+            CHECK(grader::integratePrimal(primal[i], bases[j]) ==
                   Approx(M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))).margin(1e-9));
 }
 

@@ -1,13 +1,15 @@
 // Chapter 8, Coding 17: homology generators by tree-cotree.
 
 #include "TestSupport.h"
-#include "test_ch08_homology.h"
+#include "checks/IndependentHomology.h"
 #include "test_ch08_meshes.h"
 
 #include <dec/MeshGenerators.h>
 #include <dec/TreeCotree.h>
 
 #include <catch2/catch.hpp>
+
+#include <Eigen/LU>
 
 #include <cmath>
 
@@ -81,9 +83,9 @@ void checkTreeCotree(const Mesh& m, int genus)
     }
     // ... and together a basis of the homology: unimodular intersections with a primal basis.
     if (genus > 0) {
-        const auto primal = test::primalHomologyBasis(m);
+        const auto primal = grader::primalHomologyBasis(m);
         REQUIRE(static_cast<int>(primal.size()) == 2 * genus);
-        const DenseMatrix<double> M = test::intersectionMatrix(primal, tc.generators, m.nEdges());
+        const DenseMatrix<double> M = grader::intersectionMatrix(m, primal, tc.generators);
         CHECK(std::abs(M.determinant()) == Approx(1.0).margin(1e-9));
     }
 }

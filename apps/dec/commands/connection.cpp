@@ -49,9 +49,7 @@ int run(const std::vector<std::string>& argv)
     if (!mesh.isClosed())
         throw std::runtime_error(path + ": has " + std::to_string(mesh.nBoundaryLoops()) +
                                  " boundary loop(s); trivial connections are computed on closed surfaces");
-    if (mesh.connectedComponents() != 1)
-        throw std::runtime_error(path + ": has " + std::to_string(mesh.connectedComponents()) +
-                                 " connected components; the connection needs one connected surface");
+    dec::cli::requireConnected(mesh, path, "the connection is computed");
 
     dec::VertexData<int> singularity(static_cast<std::size_t>(mesh.nVertices()), 0);
     std::vector<char> given(static_cast<std::size_t>(mesh.nVertices()), 0);

@@ -19,9 +19,7 @@ int run(const std::vector<std::string>& argv)
     const std::string path = args.positional(0, "MESH");
     const std::string out = args.value("-o");
     const dec::Mesh mesh = dec::cli::loadMeshVerbose(path);
-    if (mesh.connectedComponents() != 1)
-        throw std::runtime_error(path + ": has " + std::to_string(mesh.connectedComponents()) +
-                                 " connected components; harmonic bases are computed for one connected surface");
+    dec::cli::requireConnected(mesh, path, "harmonic bases are computed");
     dec::TreeCotree treeCotree(mesh);
     treeCotree.build();
     dec::HarmonicBases harmonic(mesh);

@@ -39,8 +39,8 @@ set(_out ${CMAKE_BINARY_DIR}/viewer-screenshots)
 if(TARGET viewer-reference)
   add_test(NAME viewer_screenshots_reference
            COMMAND viewer_screenshot_check --viewer $<TARGET_FILE:viewer-reference> ${_mesh_args} --out ${_out}/reference)
-  set_tests_properties(viewer_screenshots_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(viewer_screenshots_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 100)
 endif()
 add_test(NAME viewer_screenshots_student
          COMMAND viewer_screenshot_check --viewer $<TARGET_FILE:viewer> --student ${_mesh_args} --out ${_out}/student)
-set_tests_properties(viewer_screenshots_student PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(viewer_screenshots_student PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 100)

@@ -1,17 +1,15 @@
 #pragma once
-// An independent homology check for the chapter 8 tests: a basis of primal loops found without
-// the code under test, and the intersection numbers of primal loops with dual loops. A set of 2g
-// dual loops is a basis of the first homology when its intersection matrix with a primal basis has
+// Homology found without the code under test, for the chapter 8 checks and the reference tests: a
+// basis of primal loops, dual loops read as 1-chains, and intersection numbers. A set of 2g dual
+// loops is a basis of the first homology when its intersection matrix with a primal basis has
 // determinant +-1.
 
 #include <dec/OneForms.h>
 
-#include <Eigen/LU>
-
 #include <queue>
 #include <vector>
 
-namespace dec::test {
+namespace dec::grader {
 
 // Closed walks along edges: step h goes from h.vertex() to h.tipVertex().
 using PrimalLoop = std::vector<HalfEdge>;
@@ -84,29 +82,15 @@ inline std::vector<PrimalLoop> primalHomologyBasis(const Mesh& m)
     return loops;
 }
 
-// Algebraic intersection number of a primal loop with a dual loop: the integral along the primal
-// loop of the dual loop's chain (+1 per crossing along a dual edge, -1 against).
-inline double intersectionNumber(const PrimalLoop& primal, const DualLoop& dual, int nEdges)
+// A dual loop read as a primal 1-chain: +1 per crossing along a dual edge, -1 against.
+inline DenseVector<double> dualLoopChain(const Mesh& m, const DualLoop& loop)
 {
-    DenseVector<double> chain = DenseVector<double>::Zero(nEdges);
-    for (HalfEdge h : dual) chain[h.edge().index()] += orientationSign(h);
-    double sum = 0.0;
-    for (HalfEdge h : primal) sum += orientationSign(h) * chain[h.edge().index()];
-    return sum;
+    DenseVector<double> chain = DenseVector<double>::Zero(m.nEdges());
+    for (HalfEdge h : loop) chain[h.edge().index()] += orientationSign(h);
+    return chain;
 }
 
-inline DenseMatrix<double> intersectionMatrix(const std::vector<PrimalLoop>& primal, const std::vector<DualLoop>& dual,
-                                              int nEdges)
-{
-    DenseMatrix<double> M(static_cast<Eigen::Index>(primal.size()), static_cast<Eigen::Index>(dual.size()));
-    for (std::size_t i = 0; i < primal.size(); ++i)
-        for (std::size_t j = 0; j < dual.size(); ++j)
-            M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-                intersectionNumber(primal[i], dual[j], nEdges);
-    return M;
-}
-
-// The integral of a primal 1-form along a primal loop.
+// The integral of a primal 1-form (or 1-chain) along a primal loop.
 inline double integratePrimal(const PrimalLoop& loop, const DenseVector<double>& omega)
 {
     double sum = 0.0;
@@ -114,4 +98,17 @@ inline double integratePrimal(const PrimalLoop& loop, const DenseVector<double>&
     return sum;
 }
 
-}  // namespace dec::test
+// Entry (i, j): the algebraic intersection number of primal loop i with dual loop j.
+inline DenseMatrix<double> intersectionMatrix(const Mesh& m, const std::vector<PrimalLoop>& primal,
+                                              const std::vector<DualLoop>& dual)
+{
+    DenseMatrix<double> M(static_cast<Eigen::Index>(primal.size()), static_cast<Eigen::Index>(dual.size()));
+    for (std::size_t j = 0; j < dual.size(); ++j) {
+        const DenseVector<double> chain = dualLoopChain(m, dual[j]);
+        for (std::size_t i = 0; i < primal.size(); ++i)
+            M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = integratePrimal(primal[i], chain);
+    }
+    return M;
+}
+
+}  // namespace dec::grader
