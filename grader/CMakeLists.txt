@@ -52,7 +52,7 @@ dec_write_grader_kit(${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/grader-kit.json ${CMAKE_R
 # Judge side.
 file(GLOB DEC_GRADER_CHECK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cpp)
 add_library(dec_grader_engine STATIC engine/CheckRegistry.cpp engine/Spec.cpp engine/Sandbox.cpp engine/Judge.cpp engine/Report.cpp
-            engine/GraderKit.cpp engine/SubmissionBuild.cpp engine/Batch.cpp engine/StudentSpec.cpp)
+            engine/GraderKit.cpp engine/SubmissionBuild.cpp engine/Batch.cpp engine/StudentSpec.cpp engine/Plot.cpp)
 target_link_libraries(dec_grader_engine PUBLIC dec_grader_data)
 add_library(dec_grader_checks OBJECT ${DEC_GRADER_CHECK_SOURCES})
 target_link_libraries(dec_grader_checks PRIVATE dec_grader_engine)

@@ -5,6 +5,7 @@
 // kernel, definiteness and the sparsity pattern through the operators "L" and "M".
 
 #include <grader/Check.h>
+#include <grader/Plot.h>
 #include <grader/Random.h>
 
 #include <Eigen/SparseCholesky>
@@ -200,6 +201,21 @@ CheckOutcome checkFaceAreas(const CheckInput& in, const MeshRun& run)
     return CheckOutcome::pass("total area " + fmt(got.sum()));
 }
 
+// The mesh names of a refinement study, in order.
+std::vector<std::string> names(const std::vector<MeshRun>& runs)
+{
+    std::vector<std::string> out;
+    for (const MeshRun& run : runs) out.push_back(run.name);
+    return out;
+}
+
+// `outcome` with its convergence table attached (shown by `grade --plot`).
+CheckOutcome withTable(CheckOutcome outcome, const nlohmann::json& table)
+{
+    outcome.measurements = table;
+    return outcome;
+}
+
 CheckOutcome checkAreaConvergence(const CheckInput& in, const std::vector<MeshRun>& runs)
 {
     const double minOrder = in.params.value("min_order", 1.8);
@@ -209,16 +225,19 @@ CheckOutcome checkAreaConvergence(const CheckInput& in, const std::vector<MeshRu
         error.push_back(std::abs(4.0 * PI - sum));
         edge.push_back(run.mesh->meanEdgeLength());
     }
+    const nlohmann::json table = convergenceMeasurements("Total area of refined icospheres", "mean edge length",
+                                                         "|4 pi - total area|", 2.0, names(runs), edge, error);
     std::string orders;
     for (std::size_t k = 0; k + 1 < runs.size(); ++k) {
         const double order = std::log(error[k] / error[k + 1]) / std::log(edge[k] / edge[k + 1]);
         orders += (k ? ", " : "") + fmt(order, 3);
         if (!(order >= minOrder))
-            return CheckOutcome::fail("the total area should approach 4 pi at order 2 in the edge length, but from " + runs[k].name + " to " +
-                                      runs[k + 1].name + " its error went from " + fmt(error[k]) + " to " + fmt(error[k + 1]) + " (order " +
-                                      fmt(order, 3) + ")");
+            return withTable(CheckOutcome::fail("the total area should approach 4 pi at order 2 in the edge length, but from " + runs[k].name + " to " +
+                                                runs[k + 1].name + " its error went from " + fmt(error[k]) + " to " + fmt(error[k + 1]) + " (order " +
+                                                fmt(order, 3) + ")"),
+                             table);
     }
-    return CheckOutcome::pass("measured orders " + orders);
+    return withTable(CheckOutcome::pass("measured orders " + orders), table);
 }
 
 CheckOutcome checkDualAreas(const CheckInput& in, const MeshRun& run)
@@ -402,16 +421,19 @@ CheckOutcome checkPoissonConvergence(const CheckInput& in, const std::vector<Mes
         error.push_back(std::sqrt(d.dot(area.asDiagonal() * d)));
         edge.push_back(mesh.meanEdgeLength());
     }
+    const nlohmann::json table = convergenceMeasurements("Poisson problem on refined unit icospheres", "mean edge length",
+                                                         "area-weighted L2 error of phi", 2.0, names(runs), edge, error);
     std::string orders;
     for (std::size_t k = 0; k + 1 < runs.size(); ++k) {
         const double order = std::log(error[k] / error[k + 1]) / std::log(edge[k] / edge[k + 1]);
         orders += (k ? ", " : "") + fmt(order, 3);
         if (!(order >= minOrder))
-            return CheckOutcome::fail("on the unit sphere phi should converge to -Y/(l(l+1)) at order 2 in the edge length, but from " + runs[k].name +
-                                      " to " + runs[k + 1].name + " the area-weighted L2 error went from " + fmt(error[k]) + " to " + fmt(error[k + 1]) +
-                                      " (order " + fmt(order, 3) + ", at least " + fmt(minOrder, 3) + " expected)");
+            return withTable(CheckOutcome::fail("on the unit sphere phi should converge to -Y/(l(l+1)) at order 2 in the edge length, but from " + runs[k].name +
+                                                " to " + runs[k + 1].name + " the area-weighted L2 error went from " + fmt(error[k]) + " to " + fmt(error[k + 1]) +
+                                                " (order " + fmt(order, 3) + ", at least " + fmt(minOrder, 3) + " expected)"),
+                             table);
     }
-    return CheckOutcome::pass("L2 errors " + fmt(error.front(), 3) + " ... " + fmt(error.back(), 3) + ", measured orders " + orders);
+    return withTable(CheckOutcome::pass("L2 errors " + fmt(error.front(), 3) + " ... " + fmt(error.back(), 3) + ", measured orders " + orders), table);
 }
 
 // ---- Coding 6 ------------------------------------------------------------------------------

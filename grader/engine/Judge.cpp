@@ -321,6 +321,7 @@ TestResult Judge::run(const AssignmentSpec& spec, const TestSpec& test)
             return finish(Status::Passed, summary);
         }
         const CheckOutcome o = kind->allMeshes(input, runs);
+        result.measurements = o.measurements;
         return finish(o.passed ? Status::Passed : Status::Failed, o.message);
     } catch (const RunnerDataError& e) {
         return finish(Status::Failed, std::string("the results are incomplete: ") + e.what());

@@ -39,6 +39,7 @@ struct TestResult {
     std::uint64_t seed = 0;
     std::string runner;  // which runner program
     std::vector<MeshRecord> meshes;
+    nlohmann::json measurements;  // the check's CheckOutcome::measurements (null if none)
 };
 
 struct JudgeOptions {

@@ -125,6 +125,7 @@ nlohmann::json summary(const std::vector<TestResult>& results, const RunInfo& in
                             {"check", r.spec.check}, {"status", statusName(r.status)}, {"score", r.score},
                             {"max_score", r.spec.points}, {"message", r.message}, {"seconds", r.seconds}, {"runner", r.runner}};
         t.update(reproducibility(r));
+        if (!r.measurements.is_null()) t["measurements"] = r.measurements;
         tests.push_back(t);
     }
     const double max = maxScore(results);

@@ -8,6 +8,7 @@
 #include "../engine/StudentSpec.h"
 
 #include <grader/Check.h>
+#include <grader/Plot.h>
 
 #include "CommandLine.h"
 
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <set>
@@ -50,6 +52,8 @@ const char* kUsage =
     "                       tests whose mesh requirements are not met are skipped with the reason\n"
     "  --json FILE          write Gradescope's results.json\n"
     "  --summary FILE       write a machine-readable summary (statuses, seeds, mesh hashes, timings)\n"
+    "  --plot FILE.svg      draw the convergence table of the one selected test that measures one\n"
+    "                       (e.g. --test poisson-convergence) as a log-log plot\n"
     "  --seed N             seed of the randomized checks (default 1); a failure names its seed\n"
     "  --list               list the selected tests and exit\n"
     "  --list-checks        list the check kinds and their parameters and exit\n"
@@ -127,6 +131,29 @@ std::string paramType(ParamType t)
 
 void onSignal(int) { Judge::interrupted() = true; }
 
+// --plot: the log-log plot of the one result that carries measurements; false (with a message)
+// when none or several do.
+bool writePlot(const std::string& path, const std::vector<TestResult>& results)
+{
+    std::vector<const TestResult*> measured;
+    for (const TestResult& r : results)
+        if (!r.measurements.is_null()) measured.push_back(&r);
+    if (measured.size() != 1) {
+        std::cerr << "grade: --plot: " << (measured.empty() ? "none" : std::to_string(measured.size()))
+                  << " of the selected tests measured a convergence table; select one with --test (e.g. --test poisson-convergence)\n";
+        return false;
+    }
+    std::ofstream out(path);
+    out << logLogPlotSvg(measured.front()->measurements);
+    out.close();
+    if (!out) {
+        std::cerr << "grade: --plot: cannot write " << path << '\n';
+        return false;
+    }
+    std::cout << "plot of " << measured.front()->spec.id << " written to " << path << '\n';
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -135,7 +162,7 @@ int main(int argc, char** argv)
     try {
         const dec::cli::Arguments args(
             argList, {"--assignment", "--test", "--spec", "--mesh", "--json", "--summary", "--seed", "--root", "--work", "--time-scale",
-             "--runner", "--batch", "--submission", "--jobs", "--csv", "--json-dir", "--kit", "--strip-hidden"},
+             "--runner", "--batch", "--submission", "--jobs", "--csv", "--json-dir", "--kit", "--strip-hidden", "--plot"},
             {"--reference", "--isolated", "--cumulative", "--list", "--list-checks", "--verbose", "--keep-work", "--resume", "--help", "-h"});
         if (args.flag("--help") || args.flag("-h")) {
             std::cout << kUsage;
@@ -163,6 +190,7 @@ int main(int argc, char** argv)
         for (const char* option : {"--jobs", "--csv", "--json-dir", "--kit"})
             if (!grading && args.has(option)) throw dec::cli::UsageError(std::string(option) + " needs --batch or --submission");
         if (args.flag("--resume") && !args.has("--batch")) throw dec::cli::UsageError("--resume needs --batch");
+        if (grading && args.has("--plot")) throw dec::cli::UsageError("--plot draws one test of one run: not with --batch or --submission");
         const bool haveSolutions = isDirectory(root + "/solutions") && access((binDir + "/grade-runner-reference").c_str(), X_OK) == 0;
         const int modeFlags = args.flag("--reference") + args.flag("--isolated") + args.flag("--cumulative");
         if (modeFlags > 1) throw dec::cli::UsageError("choose one of --reference, --isolated and --cumulative");
@@ -283,6 +311,7 @@ int main(int argc, char** argv)
         if (args.has("--json")) writeJsonAtomically(args.value("--json"), gradescopeResults(results, info));
         if (args.has("--summary")) writeJsonAtomically(args.value("--summary"), summary(results, info));
         printTable(std::cout, results, info, options.verbose);
+        if (args.has("--plot") && !writePlot(args.value("--plot"), results)) return 2;
         bool allPassed = false;
         for (const TestResult& r : results) {
             if (r.status == Status::Skipped) continue;

@@ -198,7 +198,7 @@ TEST_CASE("batch grading of seven submissions, two at a time", "[grader][batch]"
     }
 }
 
-TEST_CASE("--resume keeps finished results; without it every submission is graded again", "[grader][batch]")
+TEST_CASE("--resume keeps finished results, without it every submission is graded again", "[grader][batch]")
 {
     const Units u;
     const std::string submissions = freshFolder("resume"), results = submissions + "-results";
@@ -272,7 +272,7 @@ TEST_CASE("an interrupted batch records only finished submissions, and --resume 
     removeFolder(work);
 }
 
-TEST_CASE("--submission grades one folder; a file identical to the stub is not compiled", "[grader][batch]")
+TEST_CASE("--submission grades one folder, a file identical to the stub is not compiled", "[grader][batch]")
 {
     const Units u;
     const std::string folder = freshFolder("one");

@@ -54,8 +54,11 @@ struct CheckInput {
 struct CheckOutcome {
     bool passed = false;
     std::string message;  // on failure: what is wrong, naming the element and the numbers
-    static CheckOutcome pass(std::string summary = {}) { return {true, std::move(summary)}; }
-    static CheckOutcome fail(std::string why) { return {false, std::move(why)}; }
+    // Optional numbers behind the verdict, e.g. a convergence table (see grader/engine/Plot.h);
+    // copied to the summary and drawn by `grade --plot`.
+    nlohmann::json measurements;
+    static CheckOutcome pass(std::string summary = {}) { return {true, std::move(summary), {}}; }
+    static CheckOutcome fail(std::string why) { return {false, std::move(why), {}}; }
 };
 
 struct CheckKind {
