@@ -40,3 +40,15 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
 endif()
+
+# README.md: every command of its code blocks is run here or names the test that runs it. (Not in
+# a student release, which has neither the reference build nor the instructors' tests.)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/readme/check-readme-commands)
+  add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/check-readme-commands ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+endif()
+# handouts/: the committed figures match scripts/make-figures, which still renders (Xvfb).
+if(TARGET viewer-reference AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/handouts/check-figures)
+  add_test(NAME handout_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handouts/check-figures ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(handout_figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
