@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <map>
+#include <sstream>
 
 using namespace dec::test;
 
@@ -36,4 +38,34 @@ TEST_CASE("the untouched stubs score 0, every test not implemented", "[grader][s
             CHECK(t["status"] == "not implemented");
         }
     }
+}
+
+TEST_CASE("the convergence checks hand their error table to the summary and to grade --plot", "[grader][reference][plot]")
+{
+    const std::string svg = temporaryPath("convergence.svg");
+    const GradeRun run = runGrade(binary("grade"), "--reference --assignment ch06 --test poisson-convergence --plot " + svg);
+    INFO(run.output);
+    CHECK(run.exitStatus == 0);
+    const nlohmann::json* test = findTest(run.summary, "poisson-convergence");
+    REQUIRE(test);
+    const nlohmann::json& points = (*test)["measurements"]["points"];
+    REQUIRE(points.size() == 5);  // icosphere-1 .. icosphere-5
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+        // Halving the edges divides a second-order error by about 4.
+        CHECK(points[k + 1]["x"].get<double>() < 0.6 * points[k]["x"].get<double>());
+        CHECK(points[k + 1]["y"].get<double>() < 0.35 * points[k]["y"].get<double>());
+    }
+    std::ifstream in(svg);
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK(text.str().find("<polyline") != std::string::npos);
+    CHECK(text.str().find(">icosphere-5<") != std::string::npos);
+    std::remove(svg.c_str());
+
+    const GradeRun none = runGrade(binary("grade"), "--reference --assignment ch06 --test dual-areas --plot " + svg);
+    CHECK(none.exitStatus == 2);
+    CHECK(none.output.find("none of the selected tests measured a convergence table") != std::string::npos);
+    const GradeRun two = runGrade(binary("grade"), "--reference --assignment ch06 --test poisson-convergence --test area-refinement --plot " + svg);
+    CHECK(two.exitStatus == 2);
+    CHECK(two.output.find("2 of the selected tests measured a convergence table") != std::string::npos);
 }
