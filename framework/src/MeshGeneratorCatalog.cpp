@@ -49,10 +49,11 @@ const std::vector<CatalogEntry>& catalog()
           {lengthParameter("R", 2.0, "distance from the axis to the centre of the tube"),
            lengthParameter("r", 0.7, "tube radius (less than R)"),
            wholeParameter("nu", 48, 3, 4096, "segments around the axis"),
-           wholeParameter("nv", 24, 3, 4096, "segments around the tube")}},
+           wholeParameter("nv", 24, 3, 4096, "segments around the tube"),
+           wholeParameter("stagger", 0, 0, 1, "1: every other ring shifted half a step (even nu; no zero cotan weights)")}},
          [](const Values& v) {
              if (!(v.at("r") < v.at("R"))) throw std::invalid_argument("torus: --r must be less than --R");
-             return torus(v.at("R"), v.at("r"), whole(v, "nu"), whole(v, "nv"));
+             return torus(v.at("R"), v.at("r"), whole(v, "nu"), whole(v, "nv"), whole(v, "stagger") == 1);
          }},
         {{"genus", "closed smooth surface of any genus (a slab with tunnels, Loop-subdivided)",
           {wholeParameter("genus", 2, 0, 16, "number of handles"),

@@ -81,24 +81,35 @@ Mesh icosphere(int frequency)
     return Mesh(std::move(positions), triangles);
 }
 
-Mesh torus(double R, double r, int nu, int nv)
+Mesh torus(double R, double r, int nu, int nv, bool staggered)
 {
     requireAtLeast(nu, 3, "torus nu");
     requireAtLeast(nv, 3, "torus nv");
+    if (staggered && nu % 2 != 0) throw std::invalid_argument("torus: a staggered torus needs an even nu, not " + std::to_string(nu));
+    // Ring i sits at offset shift(i) steps around the tube.
+    auto shift = [&](int i) { return staggered ? 0.5 * (i % 2) : 0.0; };
     std::vector<Vector3> positions;
     Triangles triangles;
     for (int i = 0; i < nu; ++i) {
         const double u = 2.0 * PI * i / nu;
         for (int j = 0; j < nv; ++j) {
-            const double v = 2.0 * PI * j / nv;
+            const double v = 2.0 * PI * (j + shift(i)) / nv;
             positions.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
         }
     }
     auto id = [&](int i, int j) { return (i % nu) * nv + (j % nv); };
     for (int i = 0; i < nu; ++i) {
         for (int j = 0; j < nv; ++j) {
-            triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-            triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            if (!staggered || i % 2 == 1) {
+                // Ring i+1's vertex j is level with ring i's (or half a step below it): split
+                // the cell along (i, j)–(i+1, j+1).
+                triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+                triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            } else {
+                // Ring i+1's vertex j lies half a step above ring i's: split along (i+1, j)–(i, j+1).
+                triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+                triangles.push_back({id(i, j + 1), id(i + 1, j), id(i + 1, j + 1)});
+            }
         }
     }
     return Mesh(std::move(positions), triangles);

@@ -9,7 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 using namespace dec;
 using test::angleRange;
@@ -148,4 +150,36 @@ TEST_CASE("generators are deterministic and seeds matter", "[generate]")
     for (Vertex v : m.vertices()) changed += back.position[back.vertex(v.index())] != v.position();
     CHECK(changed == 0);
     std::remove(path.c_str());
+}
+
+namespace {
+
+// The smallest |cot α + cot β| over the edges, α and β the angles opposite it: ⋆1 up to ½.
+double smallestCotanSum(const Mesh& m)
+{
+    auto cotOpposite = [](HalfEdge h) {
+        const Vector3 a = h.vertex().position(), b = h.tipVertex().position(), c = h.next().tipVertex().position();
+        const Vector3 u = a - c, v = b - c;
+        return u.dot(v) / u.cross(v).norm();
+    };
+    double smallest = std::numeric_limits<double>::infinity();
+    for (Edge e : m.edges()) smallest = std::min(smallest, std::abs(cotOpposite(e.halfedge()) + cotOpposite(e.halfedge().flip())));
+    return smallest;
+}
+
+}  // namespace
+
+TEST_CASE("a staggered torus has no zero cotan weights, and the plain grid torus does", "[generate][torus]")
+{
+    CHECK(smallestCotanSum(generate::torus(2.0, 0.7, 48, 24)) < 1e-12);
+    for (const auto& [nu, nv] : {std::pair{48, 24}, {12, 8}, {96, 48}, {4, 3}}) {
+        INFO(nu << " x " << nv);
+        const Mesh t = generate::torus(2.0, 0.7, nu, nv, true);
+        CHECK(t.nVertices() == nu * nv);
+        CHECK(t.nFaces() == 2 * nu * nv);
+        CHECK(t.genus() == 1);
+        CHECK(smallestCotanSum(t) > 0.05);
+    }
+    CHECK(test::signedVolume(generate::torus(2.0, 0.5, 96, 48, true)) == Approx(2.0 * PI * PI * 2.0 * 0.25).epsilon(0.005));
+    CHECK_THROWS_WITH(generate::torus(2.0, 0.7, 9, 8, true), Catch::Contains("even nu"));
 }

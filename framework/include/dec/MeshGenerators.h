@@ -16,7 +16,10 @@ Mesh icosphere(int frequency);
 
 // Torus around the z axis with tube centre radius R and tube radius r, on a nu × nv grid
 // (nu around the axis, nv around the tube). V = nu·nv, F = 2·nu·nv, genus 1.
-Mesh torus(double R, double r, int nu, int nv);
+// Unstaggered, each grid cell is an isosceles trapezoid: its diagonal's opposite angles sum to π
+// and ⋆1 vanishes there. `staggered` (nu even) shifts every other ring by half a step around the
+// tube, so no cell is cyclic and every ⋆1 weight is nonzero.
+Mesh torus(double R, double r, int nu, int nv, bool staggered = false);
 
 // Flat unit disk in the plane z = 0 made of `rings` concentric rings (ring k has 6k vertices).
 // V = 1 + 3·rings·(rings+1), F = 6·rings², one boundary loop.
