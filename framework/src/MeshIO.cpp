@@ -448,7 +448,11 @@ std::string withFileNumbering(const std::string& message, const std::vector<int>
 
 ReadResult readOBJ(const std::string& path, const ReadOptions& options)
 {
-    const std::string text = readWholeFile(path);
+    return readOBJText(readWholeFile(path), path, options);
+}
+
+ReadResult readOBJText(const std::string& text, const std::string& path, const ReadOptions& options)
+{
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) fileError(path, 0, "the file is empty");
     const std::size_t nul = text.find('\0');
     if (nul != std::string::npos) {

@@ -39,6 +39,8 @@ struct ReadResult {
 // Reads an OBJ file. Throws MeshError with a one-line message on any error; when MeshBuilder found
 // the problem, problem() says which (its face is the 0-based index of the OBJ face).
 ReadResult readOBJ(const std::string& path, const ReadOptions& options = {});
+// The same for the contents of an OBJ file already in memory; `name` stands for the file in messages.
+ReadResult readOBJText(const std::string& text, const std::string& name, const ReadOptions& options = {});
 // Shorthand: the mesh only, warnings dropped.
 Mesh loadMesh(const std::string& path, const ReadOptions& options = {});
 
