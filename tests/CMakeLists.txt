@@ -37,3 +37,10 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
 endif()
+# tests/fuzz: the loader fuzz target's replay over its regressions and seeds; tests/hostile:
+# hostile submissions graded through the sandbox.
+foreach(_folder fuzz hostile)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_folder}/CMakeLists.txt)
+    add_subdirectory(${_folder})
+  endif()
+endforeach()

@@ -1,6 +1,6 @@
 // Replays files through the loader fuzz target's checks without libFuzzer: the regression
 // inputs and the seed corpus, as part of the regular test suite. Arguments are files or
-// folders (every regular file inside, sorted). Exit status 0 when every input held; a failing
+// folders (every regular file inside but *.md, sorted). Exit status 0 when every input held; a failing
 // input aborts after naming itself.
 
 #include "LoaderHarness.h"
@@ -22,7 +22,7 @@ int main(int argc, char** argv)
         if (fs::is_directory(p)) {
             std::vector<fs::path> inside;
             for (const auto& entry : fs::directory_iterator(p))
-                if (entry.is_regular_file()) inside.push_back(entry.path());
+                if (entry.is_regular_file() && entry.path().extension() != ".md") inside.push_back(entry.path());
             std::sort(inside.begin(), inside.end());
             inputs.insert(inputs.end(), inside.begin(), inside.end());
         } else if (fs::is_regular_file(p)) {
