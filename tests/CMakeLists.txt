@@ -38,9 +38,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
 endif()
 # tests/fuzz: the loader fuzz target's replay over its regressions and seeds; tests/hostile:
-# hostile submissions graded through the sandbox.
+# hostile submissions graded through the sandbox; mutants/: the runners of scripts/mutation-test.
 foreach(_folder fuzz hostile)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_folder}/CMakeLists.txt)
     add_subdirectory(${_folder})
   endif()
 endforeach()
+if(EXISTS ${CMAKE_SOURCE_DIR}/mutants/CMakeLists.txt)
+  add_subdirectory(${CMAKE_SOURCE_DIR}/mutants ${CMAKE_BINARY_DIR}/mutants)
+endif()

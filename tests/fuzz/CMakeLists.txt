@@ -46,5 +46,5 @@ endif()
 add_executable(replay-loader ReplayLoader.cpp LoaderHarness.cpp)
 target_include_directories(replay-loader PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(replay-loader PRIVATE dec_framework Catch2::Catch2)
-add_test(NAME fuzz.loader.regressions COMMAND replay-loader ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
-add_test(NAME fuzz.loader.seeds COMMAND replay-loader ${CMAKE_CURRENT_SOURCE_DIR}/seeds ${CMAKE_SOURCE_DIR}/tests/data)
+add_test(NAME fuzz.loader.replay COMMAND replay-loader ${CMAKE_CURRENT_SOURCE_DIR}/regressions ${CMAKE_CURRENT_SOURCE_DIR}/seeds
+                                          ${CMAKE_SOURCE_DIR}/tests/data)

@@ -7,8 +7,9 @@
 
 namespace dec::fuzz {
 
-// Reads `text` as an OBJ file, with and without triangulation, and aborts with a description
-// on the first property that fails.
+// Reads `text` as an OBJ file, with and without triangulation (or, when it starts with 0xFF,
+// as a triangle soup for MeshBuilder), and aborts with a description on the first property that
+// fails.
 void checkLoader(const std::string& text);
 
 // `text` with control and non-ASCII bytes escaped, cut after `limit` bytes.

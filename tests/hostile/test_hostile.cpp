@@ -116,12 +116,12 @@ Run grade(const std::string& name, const std::string& args)
     return run;
 }
 
-// The exercise labels of a unit, from the build's unit table.
+// The exercise labels of a unit, from the grader's unit table.
 std::vector<std::string> labelsOf(const std::string& unit)
 {
-    const nlohmann::json table = nlohmann::json::parse(readText(bin("grader-units.json")), nullptr, false);
-    if (table.is_array())
-        for (const auto& u : table)
+    const nlohmann::json table = nlohmann::json::parse(readText(std::string(DEC_SOURCE_DIR) + "/grader/exercise-units.json"), nullptr, false);
+    if (table.is_object() && table["units"].is_array())
+        for (const auto& u : table["units"])
             if (u.value("unit", "") == unit) return u.value("labels", std::vector<std::string>{});
     return {};
 }
