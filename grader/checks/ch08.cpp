@@ -859,18 +859,15 @@ CheckOutcome angleDefects(const CheckInput& in, const MeshRun& run)
 
 // ---- Coding 21: period matrix ------------------------------------------------------------------------
 
-CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
+// P(i, j) must be the integral of xi[j] along generator i, for every i and j.
+CheckOutcome periodEntries(const CheckInput& in, const Loops& g, const std::vector<DenseVector<double>>& xi,
+                           const DenseMatrix<double>& P, const std::string& which)
 {
-    const Mesh& m = *run.mesh;
-    const Loops g = loopsOf(run.data, m);
-    if (!g.problem.empty()) return CheckOutcome::fail(g.problem);
-    const std::vector<DenseVector<double>> xi = formsOf(run.data, "dual_bases", m);
-    const DenseMatrix<double>& P = run.data.dense("period");
     const auto n = static_cast<Eigen::Index>(g.loops.size());
     if (P.rows() != n || P.cols() != n || static_cast<Eigen::Index>(xi.size()) != n)
-        return CheckOutcome::fail("the period matrix is " + std::to_string(P.rows()) + "x" + std::to_string(P.cols()) +
-                                  "; with " + std::to_string(n) + " generators it must be " + std::to_string(n) + "x" +
-                                  std::to_string(n));
+        return CheckOutcome::fail(which + "the period matrix is " + std::to_string(P.rows()) + "x" +
+                                  std::to_string(P.cols()) + "; with " + std::to_string(n) + " generators it must be " +
+                                  std::to_string(n) + "x" + std::to_string(n));
     double scale = 0.0;
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j)
@@ -881,11 +878,27 @@ CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
             const double want = integrate(g.loops[static_cast<std::size_t>(i)], xi[static_cast<std::size_t>(j)]);
             if (std::abs(P(i, j) - want) > in.tolerance * std::max(1.0, scale))
                 return CheckOutcome::fail(
-                    "P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(P(i, j)) +
+                    which + "P(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + num(P(i, j)) +
                     " but dual basis form " + std::to_string(j) + " integrates to " + num(want) + " along generator " +
                     std::to_string(i) +
                     " (row = generator, column = basis form; sum orientationSign(h) * xi_j[edge(h)])");
         }
+    return CheckOutcome::pass();
+}
+
+CheckOutcome periodMatrix(const CheckInput& in, const MeshRun& run)
+{
+    const Mesh& m = *run.mesh;
+    const Loops g = loopsOf(run.data, m);
+    if (!g.problem.empty()) return CheckOutcome::fail(g.problem);
+    const DenseMatrix<double>& P = run.data.dense("period");
+    CheckOutcome o = periodEntries(in, g, formsOf(run.data, "dual_bases", m), P, "");
+    if (!o.passed) return o;
+    // The harmonic bases give a symmetric P; mixed forms give one whose transpose is wrong.
+    o = periodEntries(in, g, formsOf(run.data, "dual_bases_mixed", m), run.data.dense("period_mixed"),
+                      "with the dual bases replaced by xi'_j = xi_0 + ... + xi_j (a non-symmetric case): ");
+    if (!o.passed) return o;
+    const auto n = P.rows();
     if (n > 0) {
         const Eigen::JacobiSVD<DenseMatrix<double>> svd(P);
         const double lo = svd.singularValues().minCoeff(), hi = svd.singularValues().maxCoeff();

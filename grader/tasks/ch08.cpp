@@ -161,11 +161,17 @@ DEC_RUNNER_TASK("ch08.gauss", [](TaskContext& t) {
 });
 
 // The period matrix (Coding 21) with the generators and harmonic dual forms it was built from.
+// Built from harmonic bases it is a Gram matrix, symmetric, so it is built a second time from
+// mixed forms xi'_j = xi_0 + ... + xi_j, whose period matrix is not: that tells rows from columns.
 DEC_RUNNER_TASK("ch08.period", [](TaskContext& t) {
-    const Connection c(t.mesh);
+    Connection c(t.mesh);
     t.out.put("period", c.periodMatrix);
     putLoops(t, c.generators());
     putForms(t, "dual_bases", c.dualBases);
+    for (std::size_t j = 1; j < c.dualBases.size(); ++j) c.dualBases[j] += c.dualBases[j - 1];
+    c.buildPeriodMatrix();
+    t.out.put("period_mixed", c.periodMatrix);
+    putForms(t, "dual_bases_mixed", c.dualBases);
 });
 
 // A trivial connection (Coding 22) for the seed's random singularities, with each generator's
