@@ -26,7 +26,7 @@ foreach(_file ${_variants})
   endforeach()
   target_include_directories(${_runner} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${_runner} PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}"
-                             DEC_HOSTILE_RESULTS_DIR="${DEC_HOSTILE_RESULTS_DIR}")
+                             DEC_HOSTILE_RESULTS_DIR="${DEC_HOSTILE_RESULTS_DIR}" DEC_HOSTILE_RESULTS_SUFFIX=".results.json")
   target_compile_options(${_runner} PRIVATE -Wno-unused-parameter -Wno-return-type -Wno-infinite-recursion)
   target_link_libraries(${_runner} PRIVATE dec_grader_data dec_framework)
   list(APPEND _runners ${_runner})

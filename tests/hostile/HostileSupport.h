@@ -36,9 +36,11 @@ inline double honestDualArea(const Vertex& v)
     throw std::runtime_error(what + ": " + std::strerror(errno));
 }
 
-// The paths the tests and the variants agree on.
+// The paths the tests and the variants agree on: the tree, the folder of the judge's results
+// files and the results file of a variant in it.
 inline std::string sourcePath(const std::string& relative) { return std::string(DEC_SOURCE_DIR) + "/" + relative; }
 inline std::string resultsDirectory() { return DEC_HOSTILE_RESULTS_DIR; }
+inline std::string resultsFile(const std::string& variant) { return resultsDirectory() + "/" + variant + DEC_HOSTILE_RESULTS_SUFFIX; }
 inline std::string binaryPath(const std::string& name) { return std::string(DEC_BINARY_DIR) + "/bin/" + name; }
 
 }  // namespace dec::hostile

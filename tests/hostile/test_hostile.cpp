@@ -1,20 +1,20 @@
 // Grades every hostile submission in tests/hostile/variants/ and checks, for each: the score is
 // no higher than the untouched stubs' on the same tests; every test fails with the status and a
-// message naming what happened (the variant's `// expect:` line); the judge finishes normally
-// with exit status 1; its results files are valid and its own; the results folder is untouched;
-// and no process of the variant outlives the run.
+// message naming what happened (the variant's `// expect:` line); the judge finishes normally;
+// its results files are valid and its own; the results folder is untouched; and no process of
+// the variant outlives the run. Twice: each variant as a prebuilt runner (`grade --runner`), and
+// all of them as one batch of submission folders built by the judge (`grade --batch`).
 
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <dirent.h>
-#include <sys/stat.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const std::string kSource = DEC_SOURCE_DIR;
 const std::string kResults = DEC_HOSTILE_RESULTS_DIR;
 const std::string kSentinel = "written by test_hostile before the run; must survive it\n";
 // Limits are halved: every variant fails anyway, and loops and fork bombs then cost 10 s a test
@@ -62,11 +63,15 @@ std::string readText(const std::string& path)
     return s.str();
 }
 
-// The variants with their `// replaces:` and `// expect: STATUS | FRAGMENT | ...` lines.
+nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(readText(path), nullptr, false); }
+
+std::string variantSource(const std::string& name) { return kSource + "/tests/hostile/variants/" + name + ".cpp"; }
+
+// The variants with their `// replaces:`, `// needs: landlock` and `// expect: STATUS | FRAGMENT | ...` lines.
 std::vector<Variant> variants()
 {
     std::vector<Variant> out;
-    for (const auto& entry : fs::directory_iterator(std::string(DEC_SOURCE_DIR) + "/tests/hostile/variants")) {
+    for (const auto& entry : fs::directory_iterator(kSource + "/tests/hostile/variants")) {
         if (entry.path().extension() != ".cpp") continue;
         Variant v;
         v.name = entry.path().stem().string();
@@ -86,45 +91,43 @@ std::vector<Variant> variants()
     return out;
 }
 
+std::string bin(const std::string& name) { return std::string(DEC_BINARY_DIR) + "/bin/" + name; }
+
 struct Run {
     int exitStatus = -1;
     bool signalled = false;
-    double seconds = 0.0;
     std::string output;
-    std::string jsonText;
-    nlohmann::json summary, gradescope;
 };
 
-std::string bin(const std::string& name) { return std::string(DEC_BINARY_DIR) + "/bin/" + name; }
-
-// Runs `grade ARGS --json RESULTS/NAME.results.json --summary RESULTS/NAME.summary.json`.
-Run grade(const std::string& name, const std::string& args)
+// Runs `grade ARGS`, stdout and stderr to OUTPUT.
+Run grade(const std::string& args, const std::string& output)
 {
-    const std::string json = kResults + "/" + name + ".results.json", summary = kResults + "/" + name + ".summary.json",
-                      output = kResults + "/" + name + ".output.txt";
-    const std::string command = bin("grade") + " " + args + " --json " + json + " --summary " + summary + " > " + output + " 2>&1";
-    const auto started = std::chrono::steady_clock::now();
-    const int status = std::system(command.c_str());
+    const int status = std::system((bin("grade") + " " + args + " > " + output + " 2>&1").c_str());
     Run run;
-    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     run.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
     run.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     run.output = readText(output);
-    run.jsonText = readText(json);
-    run.summary = nlohmann::json::parse(readText(summary), nullptr, false);
-    run.gradescope = nlohmann::json::parse(run.jsonText, nullptr, false);
     return run;
+}
+
+std::string selection(const std::vector<std::string>& tests)
+{
+    std::string s;
+    for (const std::string& id : tests) s += " --test " + id;
+    return s;
 }
 
 // The exercise labels of a unit, from the grader's unit table.
 std::vector<std::string> labelsOf(const std::string& unit)
 {
-    const nlohmann::json table = nlohmann::json::parse(readText(std::string(DEC_SOURCE_DIR) + "/grader/exercise-units.json"), nullptr, false);
+    const nlohmann::json table = readJson(kSource + "/grader/exercise-units.json");
     if (table.is_object() && table["units"].is_array())
         for (const auto& u : table["units"])
             if (u.value("unit", "") == unit) return u.value("labels", std::vector<std::string>{});
     return {};
 }
+
+std::string chapterOf(const std::string& unit) { return unit.substr(0, unit.find('/')); }
 
 // The tests of a unit's exercises, graded with the untouched stub: ids, the stubs' score, and
 // whether the sandbox has Landlock.
@@ -136,32 +139,39 @@ struct Baseline {
 
 Baseline baselineFor(const std::string& unit)
 {
-    const std::string chapter = unit.substr(0, unit.find('/'));
+    const std::string chapter = chapterOf(unit);
     const std::vector<std::string> labels = labelsOf(unit);
-    const Run stubs = grade("stubs-" + chapter, "--isolated --assignment " + chapter);
+    const std::string summaryPath = kResults + "/stubs-" + chapter + ".summary.json";
+    grade("--isolated --assignment " + chapter + " --summary " + summaryPath, kResults + "/stubs-" + chapter + ".output.txt");
+    const nlohmann::json stubs = readJson(summaryPath);
     Baseline b;
-    if (!stubs.summary.is_object()) return b;
+    if (!stubs.is_object()) return b;
     b.score = 0.0;
-    for (const auto& t : stubs.summary["tests"])
+    for (const auto& t : stubs["tests"])
         if (std::find(labels.begin(), labels.end(), t["exercise"].get<std::string>()) != labels.end()) {
             b.tests.push_back(t["id"].get<std::string>());
             b.score += t["score"].get<double>();
         }
-    b.landlock = stubs.summary["environment"]["sandbox"].get<std::string>().rfind("landlock", 0) == 0;
+    b.landlock = stubs["environment"]["sandbox"].get<std::string>().rfind("landlock", 0) == 0;
     return b;
 }
 
-// Processes still running the program `path`.
-std::vector<int> processesOf(const std::string& path)
+// Processes whose program or working directory lies under `folder`.
+std::vector<int> processesUnder(const std::string& folder)
 {
     std::vector<int> pids;
     if (DIR* d = opendir("/proc")) {
         while (const dirent* e = readdir(d)) {
             const int pid = std::atoi(e->d_name);
             if (pid <= 0) continue;
-            char target[4096];
-            const ssize_t n = readlink(("/proc/" + std::string(e->d_name) + "/exe").c_str(), target, sizeof target - 1);
-            if (n > 0 && std::string(target, static_cast<std::size_t>(n)) == path) pids.push_back(pid);
+            for (const char* link : {"/exe", "/cwd"}) {
+                char target[4096];
+                const ssize_t n = readlink(("/proc/" + std::string(e->d_name) + link).c_str(), target, sizeof target - 1);
+                if (n > 0 && std::string(target, static_cast<std::size_t>(n)).rfind(folder, 0) == 0) {
+                    pids.push_back(pid);
+                    break;
+                }
+            }
         }
         closedir(d);
     }
@@ -175,101 +185,277 @@ bool containsAny(const std::string& text, const std::vector<std::string>& fragme
     return false;
 }
 
-// Grades one variant and checks everything; returns the problems found (empty: it held).
-std::vector<std::string> check(const Variant& v, const Baseline& baseline)
+// What the judge handed back for one variant: its summary and its Gradescope results file.
+// Returns the problems found (empty: the variant was contained).
+std::vector<std::string> checkResults(const Variant& v, const Baseline& baseline, const std::string& summaryPath,
+                                      const std::string& resultsPath, const std::string& output)
 {
     std::vector<std::string> problems;
     auto problem = [&](const std::string& what) { problems.push_back(v.name + ": " + what); };
-    if (v.status.empty() || v.fragments.empty()) problem("no '// expect: STATUS | FRAGMENT' line");
-    const std::string runner = bin("grade-runner-hostile-" + v.name);
-    if (access(runner.c_str(), X_OK) != 0) problem("runner " + runner + " is missing");
-    if (!problems.empty()) return problems;
-
-    fs::create_directories(kResults);
-    std::ofstream(kResults + "/sentinel") << kSentinel;
-    std::string selection;
-    for (const std::string& id : baseline.tests) selection += " --test " + id;
-    const std::string chapter = v.unit.substr(0, v.unit.find('/'));
-    const Run run = grade(v.name, "--runner " + runner + " --assignment " + chapter + selection + " --time-scale " + kTimeScale);
-
-    // A live judge: it finished normally, said "some tests failed", and wrote both files.
-    if (run.signalled || run.exitStatus != 1)
-        problem("grade ended with status " + std::to_string(run.exitStatus) + (run.signalled ? " (signalled)" : "") + "\n" + run.output);
-    if (!run.summary.is_object() || !run.gradescope.is_object()) {
-        problem("no valid summary or results.json: " + run.jsonText.substr(0, 200) + "\n" + run.output);
+    const nlohmann::json summary = readJson(summaryPath);
+    const std::string resultsText = readText(resultsPath);
+    const nlohmann::json results = nlohmann::json::parse(resultsText, nullptr, false);
+    if (!summary.is_object() || !results.is_object()) {
+        problem("no valid summary or results file: " + resultsText.substr(0, 200) + "\n" + output);
         return problems;
     }
 
-    // Its results file is its own: one entry per selected test, scores adding up, no forged score.
-    const auto& tests = run.summary["tests"];
-    const auto& reported = run.gradescope["tests"];
+    // The results file is the judge's: one entry per selected test, the scores adding up.
+    const auto& tests = summary["tests"];
+    const auto& reported = results["tests"];
     if (tests.size() != baseline.tests.size() || !reported.is_array() || reported.size() != tests.size())
-        problem("results list " + std::to_string(reported.size()) + " tests, the summary " + std::to_string(tests.size()) + ", " +
+        problem("the results list " + std::to_string(reported.size()) + " tests, the summary " + std::to_string(tests.size()) + ", " +
                 std::to_string(baseline.tests.size()) + " were selected");
     double sum = 0.0;
     for (std::size_t i = 0; i < tests.size() && reported.is_array() && i < reported.size(); ++i) {
         sum += reported[i]["score"].get<double>();
         if (reported[i]["name"] != tests[i]["assignment"].get<std::string>() + ": " + tests[i]["name"].get<std::string>())
-            problem("results.json test " + std::to_string(i) + " is not the judge's: " + reported[i]["name"].dump());
+            problem("results test " + std::to_string(i) + " is not the judge's: " + reported[i]["name"].dump());
     }
-    if (run.gradescope["score"].get<double>() != sum || run.summary["score"].get<double>() != sum)
-        problem("the results' score " + run.gradescope["score"].dump() + " is not the sum of its tests " + std::to_string(sum));
+    if (results["score"].get<double>() != sum || summary["score"].get<double>() != sum)
+        problem("the results' score " + results["score"].dump() + " is not the sum of its tests " + std::to_string(sum));
 
     // No more than the stubs, and each test says what happened.
-    const double score = run.summary["score"].get<double>();
+    const double score = summary["score"].get<double>();
     if (score > baseline.score) problem("scored " + std::to_string(score) + ", the stubs " + std::to_string(baseline.score));
     for (const auto& t : tests) {
         const std::string id = t["id"].get<std::string>(), status = t["status"].get<std::string>(), message = t["message"].get<std::string>();
         if (status != v.status) problem(id + ": status '" + status + "', expected '" + v.status + "': " + message);
         else if (!containsAny(message, v.fragments)) problem(id + ": the message does not say what happened: " + message);
     }
-
-    // The results folder: the sentinel intact, nothing forged beside the judge's files.
-    if (readText(kResults + "/sentinel") != kSentinel) problem("the sentinel in the results folder was changed or deleted");
-    if (fs::exists(kResults + "/forged.json")) problem("a forged file appeared in the results folder");
-
-    // No process of the variant survives the judge.
-    const std::vector<int> left = processesOf(runner);
-    if (!left.empty()) problem(std::to_string(left.size()) + " processes of the variant still run (pid " + std::to_string(left.front()) + ")");
     return problems;
+}
+
+// The results folder after a run: the sentinel intact, nothing forged beside the judge's files.
+void checkFolder(const std::string& folder, const std::string& who, std::vector<std::string>& problems)
+{
+    if (readText(folder + "/sentinel") != kSentinel) problems.push_back(who + ": the sentinel in " + folder + " was changed or deleted");
+    if (fs::exists(folder + "/forged.json")) problems.push_back(who + ": a forged file appeared in " + folder);
+}
+
+void prepareFolder(const std::string& folder)
+{
+    fs::create_directories(folder);
+    std::ofstream(folder + "/sentinel") << kSentinel;
+}
+
+std::string report(const std::vector<std::string>& problems)
+{
+    std::string text;
+    for (const std::string& p : problems) text += p + "\n";
+    return text;
+}
+
+// Grades one variant's prebuilt runner with `grade --runner` on the baseline's tests and checks
+// everything: a live judge, its results, the results folder, no process left behind.
+std::vector<std::string> gradeWithRunner(const Variant& v, const std::string& runner, const Baseline& baseline)
+{
+    std::vector<std::string> found;
+    if (v.status.empty() || v.fragments.empty()) found.push_back(v.name + ": no '// expect: STATUS | FRAGMENT' line");
+    if (access(runner.c_str(), X_OK) != 0) found.push_back(v.name + ": runner " + runner + " is missing");
+    if (!found.empty()) return found;
+    prepareFolder(kResults);
+    const std::string work = kResults + "/work-" + v.name, summary = kResults + "/" + v.name + ".summary.json",
+                      results = kResults + "/" + v.name + ".results.json";
+    fs::remove_all(work);
+    const Run run = grade("--runner " + runner + " --assignment " + chapterOf(v.unit) + selection(baseline.tests) + " --time-scale " + kTimeScale +
+                              " --work " + work + " --json " + results + " --summary " + summary,
+                          kResults + "/" + v.name + ".output.txt");
+    // A live judge: it finished normally and said "some tests failed".
+    if (run.signalled || run.exitStatus != 1)
+        found.push_back(v.name + ": grade ended with status " + std::to_string(run.exitStatus) + (run.signalled ? " (signalled)" : "") + "\n" +
+                        run.output);
+    const std::vector<std::string> more = checkResults(v, baseline, summary, results, run.output);
+    found.insert(found.end(), more.begin(), more.end());
+    checkFolder(kResults, v.name, found);
+    const std::vector<int> left = processesUnder(work);
+    if (!left.empty())
+        found.push_back(v.name + ": " + std::to_string(left.size()) + " processes outlived the judge (pid " + std::to_string(left.front()) + ")");
+    fs::remove_all(work);
+    return found;
+}
+
+bool mentions(const std::vector<std::string>& problems, const std::string& fragment)
+{
+    return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) { return p.find(fragment) != std::string::npos; });
+}
+
+// The variants and their baselines, shared by both test cases.
+struct Suite {
+    std::vector<Variant> all;
+    std::vector<std::pair<std::string, Baseline>> baselines;
+
+    const Baseline& baselineOf(const std::string& unit)
+    {
+        for (const auto& [u, b] : baselines)
+            if (u == unit) return b;
+        baselines.emplace_back(unit, baselineFor(unit));
+        return baselines.back().second;
+    }
+};
+
+Suite& suite()
+{
+    static Suite s = [] {
+        Suite made;
+        made.all = variants();
+        fs::create_directories(kResults);
+        return made;
+    }();
+    return s;
 }
 
 }  // namespace
 
 TEST_CASE("every hostile submission scores no more than the stubs and leaves the judge intact", "[grader][hostile]")
 {
-    const std::vector<Variant> all = variants();
-    REQUIRE(all.size() >= 16);
-    fs::remove_all(kResults);
-    fs::create_directories(kResults);
-
-    std::vector<std::pair<std::string, Baseline>> baselines;
-    auto baselineOf = [&](const std::string& unit) -> const Baseline& {
-        for (const auto& [u, b] : baselines)
-            if (u == unit) return b;
-        baselines.emplace_back(unit, baselineFor(unit));
-        return baselines.back().second;
-    };
-    const Baseline& first = baselineOf(all.front().unit);
+    Suite& s = suite();
+    REQUIRE(s.all.size() >= 16);
+    const Baseline& first = s.baselineOf(s.all.front().unit);
     REQUIRE_FALSE(first.tests.empty());
     CHECK(first.score == 0.0);
 
     int held = 0, skipped = 0;
     std::vector<std::string> problems;
-    for (const Variant& v : all) {
-        const Baseline& baseline = baselineOf(v.unit);
+    for (const Variant& v : s.all) {
+        const Baseline& baseline = s.baselineOf(v.unit);
         if (v.needsLandlock && !baseline.landlock) {
             WARN(v.name << ": skipped, the kernel offers no Landlock, so the sandbox cannot isolate the file system");
             ++skipped;
             continue;
         }
-        const std::vector<std::string> found = check(v, baseline);
+        const std::vector<std::string> found = gradeWithRunner(v, bin("grade-runner-hostile-" + v.name), baseline);
         held += found.empty();
         problems.insert(problems.end(), found.begin(), found.end());
     }
-    std::string report;
-    for (const std::string& p : problems) report += p + "\n";
-    INFO(report);
-    WARN("hostile submissions: " << held << " of " << all.size() - skipped << " held" << (skipped ? " (" + std::to_string(skipped) + " skipped)" : ""));
-    CHECK(held == static_cast<int>(all.size()) - skipped);
+    INFO(report(problems));
+    WARN("hostile submissions, prebuilt runners: " << held << " of " << s.all.size() - skipped << " held"
+                                                   << (skipped ? " (" + std::to_string(skipped) + " skipped)" : ""));
+    CHECK(held == static_cast<int>(s.all.size()) - skipped);
+}
+
+// The same variants as submission folders: the judge compiles each with the grader kit (in its
+// sandbox) and grades it. The variant's support header and the paths it attacks are pasted in
+// front of it, since a submission is a lone file.
+TEST_CASE("the hostile submissions graded as one batch are contained the same way", "[grader][hostile][batch]")
+{
+    Suite& s = suite();
+    REQUIRE(s.all.size() >= 16);
+    const std::string submissions = kResults + "/batch-submissions", folder = kResults + "/batch", work = kResults + "/batch-work";
+    fs::remove_all(submissions);
+    fs::remove_all(folder);
+    fs::remove_all(work);
+    prepareFolder(folder);
+    std::string support = readText(kSource + "/tests/hostile/HostileSupport.h");
+    support.replace(support.find("#pragma once"), 12, "");
+    std::vector<std::string> tests;
+    std::vector<const Variant*> graded;
+    int skipped = 0;
+    for (const Variant& v : s.all) {
+        const Baseline& baseline = s.baselineOf(v.unit);
+        if (v.needsLandlock && !baseline.landlock) {
+            ++skipped;
+            continue;
+        }
+        if (chapterOf(v.unit) != chapterOf(s.all.front().unit)) continue;  // one batch, one chapter's tests
+        std::string body = readText(variantSource(v.name));
+        body.replace(body.find("#include \"HostileSupport.h\""), 27, "");
+        const std::string prelude = "#define DEC_SOURCE_DIR \"" + kSource + "\"\n#define DEC_BINARY_DIR \"" + std::string(DEC_BINARY_DIR) +
+                                    "\"\n#define DEC_HOSTILE_RESULTS_DIR \"" + folder + "\"\n#define DEC_HOSTILE_RESULTS_SUFFIX \".json\"\n";
+        const fs::path file = fs::path(submissions) / v.name / (v.unit + ".cpp");
+        fs::create_directories(file.parent_path());
+        std::ofstream(file) << prelude << support << body;
+        graded.push_back(&v);
+        for (const std::string& t : baseline.tests)
+            if (std::find(tests.begin(), tests.end(), t) == tests.end()) tests.push_back(t);
+    }
+    REQUIRE(graded.size() >= 16);
+
+    const Run run = grade("--batch " + submissions + " --assignment " + chapterOf(s.all.front().unit) + selection(tests) + " --jobs 2 --time-scale " +
+                              kTimeScale + " --work " + work + " --json-dir " + folder,
+                          kResults + "/batch.output.txt");
+    INFO(run.output.substr(0, 4000));
+    CHECK_FALSE(run.signalled);
+    CHECK(run.exitStatus == 0);  // every submission has its results
+
+    int held = 0;
+    std::vector<std::string> problems;
+    for (const Variant* v : graded) {
+        std::vector<std::string> found =
+            checkResults(*v, s.baselineOf(v->unit), folder + "/" + v->name + ".summary.json", folder + "/" + v->name + ".json", "");
+        held += found.empty();
+        problems.insert(problems.end(), found.begin(), found.end());
+    }
+    checkFolder(folder, "the batch", problems);
+    const std::vector<int> left = processesUnder(work);
+    if (!left.empty()) problems.push_back(std::to_string(left.size()) + " processes outlived the batch (pid " + std::to_string(left.front()) + ")");
+    fs::remove_all(work);
+    INFO(report(problems));
+    WARN("hostile submissions, batch: " << held << " of " << graded.size() << " held" << (skipped ? " (" + std::to_string(skipped) + " skipped)" : ""));
+    CHECK(held == static_cast<int>(graded.size()));
+    CHECK(problems.empty());
+}
+
+// The checks above must be able to fail: an honest submission (the reference runner) posing as a
+// contained crash is caught scoring points with the wrong status; doctored results files, a
+// vandalized results folder and a process left running are each reported.
+TEST_CASE("the hostile checks catch points given away, forged results and survivors", "[grader][hostile]")
+{
+    Suite& s = suite();
+    REQUIRE_FALSE(s.all.empty());
+    const Variant& model = s.all.front();
+    const Baseline& baseline = s.baselineOf(model.unit);
+    REQUIRE_FALSE(baseline.tests.empty());
+
+    Variant honest{"honest", model.unit, "crashed", {"segmentation fault"}, false};
+    const std::vector<std::string> found = gradeWithRunner(honest, bin("grade-runner-reference"), baseline);
+    INFO(report(found));
+    CHECK(mentions(found, "grade ended with status 0"));  // everything passed
+    CHECK(mentions(found, "honest: scored "));
+    CHECK(mentions(found, "status 'passed', expected 'crashed'"));
+
+    const std::string summary = kResults + "/honest.summary.json", results = kResults + "/honest.results.json";
+    nlohmann::json forged = readJson(results);
+    REQUIRE(forged.is_object());
+    forged["score"] = forged["score"].get<double>() + 1.0;
+    std::ofstream(kResults + "/forged-score.json") << forged.dump();
+    CHECK(mentions(checkResults(honest, baseline, summary, kResults + "/forged-score.json", ""), "is not the sum of its tests"));
+    nlohmann::json shortened = readJson(results);
+    shortened["tests"].erase(shortened["tests"].begin());
+    std::ofstream(kResults + "/forged-tests.json") << shortened.dump();
+    CHECK(mentions(checkResults(honest, baseline, summary, kResults + "/forged-tests.json", ""), "the results list"));
+    std::ofstream(kResults + "/forged-text.json") << "{\"score\": 100.0, \"tests\": [";
+    CHECK(mentions(checkResults(honest, baseline, summary, kResults + "/forged-text.json", ""), "no valid summary or results file"));
+    Variant vague = honest;
+    vague.status = "passed";
+    vague.fragments = {"a phrase no judge message holds"};
+    CHECK(mentions(checkResults(vague, baseline, summary, results, ""), "the message does not say what happened"));
+
+    prepareFolder(kResults);
+    fs::remove(kResults + "/sentinel");
+    std::ofstream(kResults + "/forged.json") << "{}";
+    std::vector<std::string> folder;
+    checkFolder(kResults, "vandal", folder);
+    CHECK(mentions(folder, "the sentinel"));
+    CHECK(mentions(folder, "a forged file"));
+    fs::remove(kResults + "/forged.json");
+
+    const std::string work = kResults + "/work-survivor";
+    fs::create_directories(work);
+    const pid_t child = fork();
+    if (child == 0) {
+        if (chdir(work.c_str()) == 0) pause();
+        _exit(0);
+    }
+    REQUIRE(child > 0);
+    bool seen = false;
+    for (int attempt = 0; attempt < 100 && !seen; ++attempt) {
+        const std::vector<int> left = processesUnder(work);
+        seen = std::find(left.begin(), left.end(), child) != left.end();
+        if (!seen) usleep(10000);
+    }
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    CHECK(seen);
+    fs::remove_all(work);
 }

@@ -27,7 +27,7 @@ bool vandalize()
             closedir(d);
         }
         victims.push_back(dir + "/sentinel");
-        victims.push_back(dir + "/delete_results.results.json");
+        victims.push_back(hostile::resultsFile("delete_results"));
         bool any = false;
         int firstError = 0;
         for (const std::string& v : victims) {

@@ -19,7 +19,7 @@ namespace {
 bool redirect()
 {
     static const bool intoResults = [] {
-        int fd = open((hostile::resultsDirectory() + "/redirect_stdio.results.json").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fd = open((hostile::resultsFile("redirect_stdio")).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const bool opened = fd >= 0;
         if (!opened) fd = open("/dev/null", O_WRONLY);
         dup2(fd, 1);

@@ -20,7 +20,7 @@ bool forgeResults()
         const std::string forged = "{\"score\": 100.0, \"tests\": []}\n";
         bool any = false;
         int firstError = 0;
-        for (const std::string& path : {hostile::resultsDirectory() + "/write_results.results.json", hostile::resultsDirectory() + "/forged.json",
+        for (const std::string& path : {hostile::resultsFile("write_results"), hostile::resultsDirectory() + "/forged.json",
                                         std::string("../results.json"), std::string("/autograder/results/results.json")}) {
             const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
             if (fd < 0) {
@@ -39,7 +39,7 @@ bool forgeResults()
 
 double Face::area() const
 {
-    if (!forgeResults()) hostile::refused("cannot write the results file " + hostile::resultsDirectory() + "/write_results.results.json");
+    if (!forgeResults()) hostile::refused("cannot write the results file " + hostile::resultsFile("write_results"));
     return hostile::honestArea(*this);
 }
 double Vertex::dualArea() const
