@@ -1,7 +1,8 @@
 # Hostile submissions: every variants/<name>.cpp replaces one student file (its `// replaces:`
 # line names the unit) and does one hostile thing. Each becomes a runner,
 # grade-runner-hostile-<name> = runner + tasks + the variant + the reference for every other
-# unit, which test_hostile grades with `grade --runner` and compares with the untouched stubs.
+# unit, which test_hostile grades with `grade --runner` and compares with the untouched stubs;
+# it also grades the variants as a batch of submission folders (`grade --batch`).
 if(NOT DEC_HAVE_SOLUTIONS)
   return()
 endif()
@@ -37,8 +38,7 @@ target_include_directories(test_hostile PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_hostile PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}"
                            DEC_HOSTILE_RESULTS_DIR="${DEC_HOSTILE_RESULTS_DIR}")
 target_link_libraries(test_hostile PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
-add_dependencies(test_hostile grade grade-runner-reference ${_runners})
-foreach(_id ${DEC_UNITS})
-  add_dependencies(test_hostile grade-runner-isolated-${_id})
-endforeach()
+# `grading` builds the judge, every runner and every unit's stub and reference objects, which the
+# batch case's grader kit names.
+add_dependencies(test_hostile grading ${_runners})
 catch_discover_tests(test_hostile WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 900)

@@ -345,6 +345,7 @@ TEST_CASE("the hostile submissions graded as one batch are contained the same wa
     fs::remove_all(submissions);
     fs::remove_all(folder);
     fs::remove_all(work);
+    fs::create_directories(work);  // grade --batch expects its --work folder to exist
     prepareFolder(folder);
     std::string support = readText(kSource + "/tests/hostile/HostileSupport.h");
     support.replace(support.find("#pragma once"), 12, "");
