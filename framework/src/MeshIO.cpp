@@ -107,7 +107,7 @@ struct ObjScan {
     std::vector<long> faceLine;
     std::vector<std::size_t> faceStart{0};  // face f has corners [faceStart[f], faceStart[f+1])
     std::vector<Corner> corners;
-    std::string vettedText;  // what tinyobjloader reads: the same lines, comments and ignored statements blanked
+    std::string vettedText;  // what tinyobjloader reads: f, o, g lines as written, v/vt/vn as placeholders
     long unknownStatements = 0, firstUnknownLine = 0;
     std::string firstUnknown;
 
@@ -288,6 +288,9 @@ ObjScan scanObj(const std::string& path, const std::string& text)
             t = tokenEnd;
         }
         bool pass = false;  // hand the line to tinyobjloader
+        // The values are this scan's; tinyobjloader only counts the statements. Its own number
+        // parser overflows a signed int on exponents such as 0e2147483648 (found by fuzzing).
+        const char* placeholder = nullptr;
         if (!tokens.empty()) {
             const std::string keyword(tokens[0].begin, tokens[0].end);
             if (keyword == "v") {
@@ -295,15 +298,15 @@ ObjScan scanObj(const std::string& path, const std::string& text)
                 parseCoordinates(path, line, "vertex", tokens, 3, 6, "3 coordinates x y z (optionally followed by w or r g b)", xyz);
                 scan.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
                 scan.vertexLine.push_back(line);
-                pass = true;
+                placeholder = "v 0 0 0";
             } else if (keyword == "vt") {
                 double uvw[3] = {0, 0, 0};
                 parseCoordinates(path, line, "texture", tokens, 1, 3, "1 to 3 numbers u [v [w]]", uvw);
                 scan.texcoords.emplace_back(uvw[0], uvw[1]);
-                pass = true;
+                placeholder = "vt 0 0";
             } else if (keyword == "vn") {
                 ++scan.normals;  // normals are not used; only references to them are checked
-                pass = true;
+                placeholder = "vn 0 0 0";
             } else if (keyword == "f") {
                 const int face = scan.faceCount() + 1;
                 if (tokens.size() < 4) {
@@ -323,7 +326,8 @@ ObjScan scanObj(const std::string& path, const std::string& text)
                 }
             }
         }
-        if (pass) scan.vettedText.append(p, contentEnd);
+        if (placeholder) scan.vettedText += placeholder;
+        else if (pass) scan.vettedText.append(p, contentEnd);
         scan.vettedText += '\n';
 
         p = lineEnd;
