@@ -133,9 +133,20 @@ std::string chapterOf(const std::string& unit) { return unit.substr(0, unit.find
 // whether the sandbox has Landlock.
 struct Baseline {
     std::vector<std::string> tests;
+    std::vector<double> scores;  // the stubs' score of each test
     double score = -1.0;
     bool landlock = false;
 };
+
+// The baseline of the first test alone.
+Baseline firstTestOf(const Baseline& b)
+{
+    Baseline first = b;
+    first.tests.resize(1);
+    first.scores.resize(1);
+    first.score = first.scores.front();
+    return first;
+}
 
 Baseline baselineFor(const std::string& unit)
 {
@@ -150,7 +161,8 @@ Baseline baselineFor(const std::string& unit)
     for (const auto& t : stubs["tests"])
         if (std::find(labels.begin(), labels.end(), t["exercise"].get<std::string>()) != labels.end()) {
             b.tests.push_back(t["id"].get<std::string>());
-            b.score += t["score"].get<double>();
+            b.scores.push_back(t["score"].get<double>());
+            b.score += b.scores.back();
         }
     b.landlock = stubs["environment"]["sandbox"].get<std::string>().rfind("landlock", 0) == 0;
     return b;
@@ -336,11 +348,13 @@ TEST_CASE("every hostile submission scores no more than the stubs and leaves the
 
 // The same variants as submission folders: the judge compiles each with the grader kit (in its
 // sandbox) and grades it. The variant's support header and the paths it attacks are pasted in
-// front of it, since a submission is a lone file.
+// front of it, since a submission is a lone file. Only the first test of each unit runs: the
+// runners are contained as above, what is new here is the build and the batch's results folder.
 TEST_CASE("the hostile submissions graded as one batch are contained the same way", "[grader][hostile][batch]")
 {
     Suite& s = suite();
     REQUIRE(s.all.size() >= 16);
+    REQUIRE_FALSE(s.baselineOf(s.all.front().unit).tests.empty());
     const std::string submissions = kResults + "/batch-submissions", folder = kResults + "/batch", work = kResults + "/batch-work";
     fs::remove_all(submissions);
     fs::remove_all(folder);
@@ -353,7 +367,7 @@ TEST_CASE("the hostile submissions graded as one batch are contained the same wa
     std::vector<const Variant*> graded;
     int skipped = 0;
     for (const Variant& v : s.all) {
-        const Baseline& baseline = s.baselineOf(v.unit);
+        const Baseline baseline = firstTestOf(s.baselineOf(v.unit));
         if (v.needsLandlock && !baseline.landlock) {
             ++skipped;
             continue;
@@ -383,7 +397,7 @@ TEST_CASE("the hostile submissions graded as one batch are contained the same wa
     std::vector<std::string> problems;
     for (const Variant* v : graded) {
         std::vector<std::string> found =
-            checkResults(*v, s.baselineOf(v->unit), folder + "/" + v->name + ".summary.json", folder + "/" + v->name + ".json", "");
+            checkResults(*v, firstTestOf(s.baselineOf(v->unit)), folder + "/" + v->name + ".summary.json", folder + "/" + v->name + ".json", "");
         held += found.empty();
         problems.insert(problems.end(), found.begin(), found.end());
     }
