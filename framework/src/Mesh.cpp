@@ -1,3 +1,4 @@
+#include <dec/LaplacianPattern.h>
 #include <dec/Mesh.h>
 #include <dec/MeshBuilder.h>
 
@@ -98,6 +99,17 @@ std::size_t Mesh::connectivityBytes() const
 {
     return sizeof(int) * (halfedgeNext_.capacity() + halfedgeVertex_.capacity() + halfedgeFace_.capacity() +
                           vertexHalfedge_.capacity() + faceHalfedge_.capacity());
+}
+
+std::shared_ptr<const LaplacianPattern> Mesh::laplacianPattern() const
+{
+    // Atomic loads and stores keep concurrent callers safe: at worst two of them build it.
+    std::shared_ptr<const LaplacianPattern> cached = std::atomic_load(&laplacianPattern_);
+    if (!cached || !cached->matches(vertexIndex)) {
+        cached = std::make_shared<const LaplacianPattern>(*this);
+        std::atomic_store(&laplacianPattern_, cached);
+    }
+    return cached;
 }
 
 // ---- element geometry that every chapter may use ------------------------------------------

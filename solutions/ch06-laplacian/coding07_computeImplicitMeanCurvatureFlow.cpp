@@ -12,10 +12,10 @@ void Mesh::computeImplicitMeanCurvatureFlow(double h, int steps)
     indexVertices();  // the rows of A and of the right-hand side
 
     const int n = nVertices();
+    SparseMatrix<double> A;  // kept across steps: buildFlowOperator refills it in place
     for (int step = 0; step < steps; ++step) {
         // Both sides from the current positions: A = M + hL, right-hand side M f (one column
         // per coordinate).
-        SparseMatrix<double> A;
         buildFlowOperator(A, h);
         DenseMatrix<double> rhs(n, 3);
         for (Vertex v : vertices()) rhs.row(vertexIndex[v]) = v.dualArea() * position[v].transpose();

@@ -13,10 +13,13 @@
 #include <dec/Types.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace dec {
+
+class LaplacianPattern;
 
 // Range over the elements with indices [first, last).
 template <class Element>
@@ -129,8 +132,15 @@ public:
     // Bytes held by the connectivity arrays (not positions or attached data).
     std::size_t connectivityBytes() const;
 
+    // The sparsity pattern of the vertex operators (LaplacianPattern.h) for the current
+    // vertexIndex: built on first use, then kept (and shared by copies of the mesh) until
+    // vertexIndex changes. Throws std::logic_error when vertexIndex is not a permutation.
+    std::shared_ptr<const LaplacianPattern> laplacianPattern() const;
+
 private:
     friend class MeshBuilder;
+
+    mutable std::shared_ptr<const LaplacianPattern> laplacianPattern_;  // a cache: see laplacianPattern()
 
     std::vector<int> halfedgeNext_, halfedgeVertex_, halfedgeFace_;
     std::vector<int> vertexHalfedge_, faceHalfedge_;

@@ -1,0 +1,17 @@
+# Benchmarks of the reference solutions (bench/README.md; run them with scripts/bench). They
+# link solutions/, so a student release, which has none, does not build them.
+if(NOT DEC_HAVE_SOLUTIONS)
+  message(STATUS "Benchmarks: off (no solutions/ in this tree)")
+  return()
+endif()
+
+add_library(dec_bench_support STATIC BenchSupport.cpp)
+target_link_libraries(dec_bench_support PUBLIC dec_framework nlohmann_json::nlohmann_json)
+
+set(DEC_BENCH_PROGRAMS bench_laplacian)
+foreach(_name ${DEC_BENCH_PROGRAMS})
+  add_executable(${_name} ${_name}.cpp)
+  dec_link_exercises(${_name} reference)
+  target_link_libraries(${_name} PRIVATE dec_bench_support)
+endforeach()
+add_custom_target(benchmarks DEPENDS ${DEC_BENCH_PROGRAMS})
