@@ -8,10 +8,19 @@ endif()
 add_library(dec_bench_support STATIC BenchSupport.cpp)
 target_link_libraries(dec_bench_support PUBLIC dec_framework nlohmann_json::nlohmann_json)
 
-set(DEC_BENCH_PROGRAMS bench_laplacian)
+# One program per chapter or component, each linked with the reference solutions.
+set(DEC_BENCH_PROGRAMS bench_laplacian bench_halfedge bench_cholesky bench_parameterization)
 foreach(_name ${DEC_BENCH_PROGRAMS})
   add_executable(${_name} ${_name}.cpp)
   dec_link_exercises(${_name} reference)
   target_link_libraries(${_name} PRIVATE dec_bench_support)
 endforeach()
-add_custom_target(benchmarks DEPENDS ${DEC_BENCH_PROGRAMS})
+target_link_libraries(bench_halfedge PRIVATE tinyobjloader::tinyobjloader_double)
+
+# The grader's timings drive the real programs; the report collects everything.
+add_executable(bench_grader bench_grader.cpp)
+target_link_libraries(bench_grader PRIVATE dec_bench_support)
+add_executable(bench_report bench_report.cpp)
+target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json)
+
+add_custom_target(benchmarks DEPENDS ${DEC_BENCH_PROGRAMS} bench_grader bench_report)

@@ -45,6 +45,12 @@ template <class T> std::atomic<long>& factorizationCounter()
     return count;
 }
 
+template <class T> std::atomic<long>& solveCounter()
+{
+    static std::atomic<long> count{0};
+    return count;
+}
+
 void requireSquare(long rows, long cols, const char* what)
 {
     if (rows != cols)
@@ -74,7 +80,18 @@ struct SparseFactor<T>::Impl {
     Eigen::SimplicialLDLT<SparseMatrix<T>> ldlt;
     Eigen::SparseLU<SparseMatrix<T>, Eigen::COLAMDOrdering<int>> lu;
 #ifdef DEC_HAVE_CHOLMOD
-    Eigen::CholmodSupernodalLLT<SparseMatrix<T>> cholmod;
+    // Eigen's CHOLMOD wrapper, opened up to read the size of the factor.
+    struct Cholmod : Eigen::CholmodSupernodalLLT<SparseMatrix<T>> {
+        std::size_t bytes() const
+        {
+            const cholmod_factor* L = this->m_cholmodFactor;
+            if (!L) return 0;
+            const std::size_t values = L->is_super ? L->xsize : L->nzmax;
+            const std::size_t indices = L->is_super ? L->ssize + 3 * (L->nsuper + 1) : L->nzmax + 2 * (L->n + 1);
+            return values * sizeof(T) + indices * sizeof(int) + 2 * L->n * sizeof(int);
+        }
+    };
+    Cholmod cholmod;
 #endif
 };
 
@@ -120,12 +137,29 @@ template <class T> long SparseFactor<T>::size() const { return impl_ ? impl_->n 
 template <class T> typename SparseFactor<T>::Kind SparseFactor<T>::kind() const { return impl_ ? impl_->kind : Kind::Cholesky; }
 template <class T> CholeskyBackend SparseFactor<T>::backend() const { return impl_ ? impl_->backend : CholeskyBackend::EigenLDLT; }
 template <class T> long SparseFactor<T>::factorizationCount() { return factorizationCounter<T>().load(); }
+template <class T> long SparseFactor<T>::solveCount() { return solveCounter<T>().load(); }
+
+template <class T> std::size_t SparseFactor<T>::factorBytes() const
+{
+    if (!impl_) return 0;
+    if (impl_->kind == Kind::LU) {
+        // Eigen's SparseLU keeps L in supernodal blocks and U as a sparse matrix.
+        return static_cast<std::size_t>(impl_->lu.nnzL() + impl_->lu.nnzU()) * (sizeof(T) + sizeof(int));
+    }
+#ifdef DEC_HAVE_CHOLMOD
+    if (impl_->backend == CholeskyBackend::Cholmod) return impl_->cholmod.bytes();
+#endif
+    const auto& L = impl_->ldlt.matrixL().nestedExpression();
+    return static_cast<std::size_t>(L.nonZeros()) * (sizeof(T) + sizeof(int)) +
+           static_cast<std::size_t>(impl_->n) * (sizeof(T) + 3 * sizeof(int));  // D, column pointers, permutation
+}
 
 template <class T>
 DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
 {
     if (!impl_) throw LinearAlgebraError("backsolve: the factor has not been built");
     requireRows(impl_->n, b.rows(), "backsolve");
+    ++solveCounter<T>();
     DenseMatrix<T> x;
     if (impl_->kind == Kind::LU) {
         x = impl_->lu.solve(b);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
 #include <sstream>
 
@@ -15,61 +16,74 @@ namespace {
 
 std::string faceName(int f) { return "face " + std::to_string(f); }
 
-// The corners of all triangles, grouped by the undirected edge they start:
-// corner c = 3f + k runs from triangle f's vertex k to vertex k+1.
-struct EdgeGroups {
-    std::vector<int> corners;  // corner ids, grouped by edge
-    std::vector<int> start;    // group g is corners[start[g] .. start[g+1])
-};
-
-EdgeGroups groupCornersByEdge(const std::vector<std::array<int, 3>>& tris, int nVertices)
-{
-    const int nCorners = static_cast<int>(tris.size()) * 3;
-    auto lowEnd = [&](int c) {
-        const auto& t = tris[static_cast<std::size_t>(c / 3)];
-        return std::min(t[c % 3], t[(c % 3 + 1) % 3]);
-    };
-    auto highEnd = [&](int c) {
-        const auto& t = tris[static_cast<std::size_t>(c / 3)];
-        return std::max(t[c % 3], t[(c % 3 + 1) % 3]);
-    };
-
-    // Counting sort of the corners by their lower endpoint.
-    std::vector<int> offset(static_cast<std::size_t>(nVertices) + 1, 0);
-    for (int c = 0; c < nCorners; ++c) ++offset[static_cast<std::size_t>(lowEnd(c)) + 1];
-    for (int v = 0; v < nVertices; ++v) offset[v + 1] += offset[v];
-    EdgeGroups groups;
-    groups.corners.resize(static_cast<std::size_t>(nCorners));
-    {
-        std::vector<int> fill(offset.begin(), offset.end() - 1);
-        for (int c = 0; c < nCorners; ++c) groups.corners[static_cast<std::size_t>(fill[lowEnd(c)]++)] = c;
-    }
-
-    // Within one bucket (the corners whose lower endpoint is v) sort by the upper endpoint, ties by
-    // corner id so that edge numbering is deterministic, and split into runs. std::sort keeps this
-    // O(n log n) even for a vertex shared by a huge fan of triangles.
-    groups.start.reserve(static_cast<std::size_t>(nCorners) / 2 + 2);
-    for (int v = 0; v < nVertices; ++v) {
-        int* first = groups.corners.data() + offset[v];
-        int* last = groups.corners.data() + offset[v + 1];
-        std::sort(first, last, [&](int a, int b) {
-            const int ha = highEnd(a), hb = highEnd(b);
-            return ha != hb ? ha < hb : a < b;
-        });
-        for (int* i = first; i < last;) {
-            int* j = i + 1;
-            while (j < last && highEnd(*j) == highEnd(*i)) ++j;
-            groups.start.push_back(static_cast<int>(i - groups.corners.data()));
-            i = j;
-        }
-    }
-    groups.start.push_back(nCorners);
-    return groups;
-}
-
 int cornerTail(const std::vector<std::array<int, 3>>& tris, int c) { return tris[static_cast<std::size_t>(c / 3)][c % 3]; }
 int cornerTip(const std::vector<std::array<int, 3>>& tris, int c) { return tris[static_cast<std::size_t>(c / 3)][(c % 3 + 1) % 3]; }
 int cornerOpposite(const std::vector<std::array<int, 3>>& tris, int c) { return tris[static_cast<std::size_t>(c / 3)][(c % 3 + 2) % 3]; }
+
+// Calls visit(corners, n) once per undirected edge with the n corners lying on it, sorted by
+// corner id; corner c = 3f + k runs from triangle f's vertex k to vertex k+1. Edges come in the
+// order of (lower endpoint, upper endpoint), which numbers them deterministically. `scratch`
+// holds the corners sorted that way afterwards (3 per triangle); callers may reuse its memory.
+//
+// A counting sort on the lower endpoint puts the corners into one bucket per vertex, each in
+// increasing corner id; sorting a bucket by (upper endpoint, corner id), packed into one integer,
+// then makes every edge's corners adjacent. Buckets hold about six corners; std::sort takes over
+// at the hub of a large fan and keeps it O(n log n).
+template <class Visit>
+void forEachEdge(const std::vector<std::array<int, 3>>& tris, int nVertices, std::vector<int>& scratch, Visit visit)
+{
+    const int nCorners = static_cast<int>(tris.size()) * 3;
+    std::vector<int> bucketEnd(static_cast<std::size_t>(nVertices), 0);
+    for (const auto& t : tris)
+        for (int k = 0; k < 3; ++k) ++bucketEnd[static_cast<std::size_t>(std::min(t[k], t[(k + 1) % 3]))];
+    int sum = 0;
+    for (int& end : bucketEnd) {
+        sum += end;
+        end = sum - end;  // for now the bucket's first free slot; its end once filled
+    }
+    scratch.resize(static_cast<std::size_t>(nCorners));
+    for (int c = 0; c < nCorners; ++c) {
+        const auto& t = tris[static_cast<std::size_t>(c / 3)];
+        scratch[static_cast<std::size_t>(bucketEnd[static_cast<std::size_t>(std::min(t[c % 3], t[(c % 3 + 1) % 3]))]++)] = c;
+    }
+
+    std::vector<std::uint64_t> keys, sorted;
+    int begin = 0;
+    for (int v = 0; v < nVertices; ++v) {
+        const int end = bucketEnd[static_cast<std::size_t>(v)];
+        const std::size_t m = static_cast<std::size_t>(end - begin);
+        keys.resize(m);
+        sorted.resize(m);
+        int* bucket = scratch.data() + begin;
+        for (std::size_t i = 0; i < m; ++i) {
+            const int c = bucket[i];
+            const auto& t = tris[static_cast<std::size_t>(c / 3)];
+            const int upper = std::max(t[c % 3], t[(c % 3 + 1) % 3]);
+            keys[i] = static_cast<std::uint64_t>(upper) << 32 | static_cast<std::uint32_t>(c);
+        }
+        if (m > 16) {
+            sorted = keys;
+            std::sort(sorted.begin(), sorted.end());
+        } else {
+            // The keys are distinct, so each one's place is the number of smaller keys: no
+            // branches to mispredict, unlike an insertion sort.
+            for (std::size_t i = 0; i < m; ++i) {
+                std::size_t rank = 0;
+                for (std::size_t j = 0; j < m; ++j) rank += keys[j] < keys[i];
+                sorted[rank] = keys[i];
+            }
+        }
+        for (std::size_t i = 0; i < m; ++i) bucket[i] = static_cast<int>(sorted[i] & 0xffffffffu);
+        for (std::size_t i = 0; i < m;) {
+            std::size_t j = i + 1;
+            while (j < m && sorted[j] >> 32 == sorted[i] >> 32) ++j;
+            visit(bucket + i, static_cast<int>(j - i));
+            i = j;
+        }
+        begin = end;
+    }
+}
+
 
 void checkIndices(const std::vector<std::array<int, 3>>& tris, int nVertices)
 {
@@ -91,22 +105,22 @@ void checkIndices(const std::vector<std::array<int, 3>>& tris, int nVertices)
 
 // Decides, when some neighbouring triangles disagree in orientation, whether flipping some of
 // them would fix it (an inconsistently oriented mesh) or not (a non-orientable surface).
-[[noreturn]] void reportOrientation(const std::vector<std::array<int, 3>>& tris, const EdgeGroups& groups,
-                                    int conflictFaceA, int conflictFaceB, int edgeU, int edgeV)
+[[noreturn]] void reportOrientation(const std::vector<std::array<int, 3>>& tris, int nVertices, int conflictFaceA,
+                                    int conflictFaceB, int edgeU, int edgeV)
 {
     const int nFaces = static_cast<int>(tris.size());
     // neighbour[c]: the face across corner c's edge and whether it runs the same way (needs a flip).
     std::vector<int> neighbour(static_cast<std::size_t>(nFaces) * 3, -1);
     std::vector<char> sameDirection(static_cast<std::size_t>(nFaces) * 3, 0);
-    for (std::size_t g = 0; g + 1 < groups.start.size(); ++g) {
-        if (groups.start[g + 1] - groups.start[g] != 2) continue;
-        const int a = groups.corners[static_cast<std::size_t>(groups.start[g])];
-        const int b = groups.corners[static_cast<std::size_t>(groups.start[g]) + 1];
+    std::vector<int> scratch;
+    forEachEdge(tris, nVertices, scratch, [&](const int* c, int n) {
+        if (n != 2) return;
+        const int a = c[0], b = c[1];
         const char same = cornerTail(tris, a) == cornerTail(tris, b);
         neighbour[static_cast<std::size_t>(a)] = b / 3;
         neighbour[static_cast<std::size_t>(b)] = a / 3;
         sameDirection[static_cast<std::size_t>(a)] = sameDirection[static_cast<std::size_t>(b)] = same;
-    }
+    });
     std::vector<signed char> flipped(static_cast<std::size_t>(nFaces), -1);
     long toFlip = 0;
     for (int root = 0; root < nFaces; ++root) {
@@ -143,63 +157,82 @@ void checkIndices(const std::vector<std::array<int, 3>>& tris, int nVertices)
     fail(MeshProblemKind::InconsistentOrientation, conflictFaceB, -1, msg.str());
 }
 
-// Checks every edge for duplicate faces, more than two faces and disagreeing orientation. Of each
-// kind, the problem reported is the one a reader of the input meets first: the one whose
-// completing face (the later face of the pair, the third face on the edge) comes earliest.
-void checkEdgeGroups(const std::vector<std::array<int, 3>>& tris, const EdgeGroups& groups)
-{
-    int duplicateA = -1, duplicateB = -1;
-    int nonManifoldGroup = -1, nonManifoldFace = -1;
-    int orientationA = -1, orientationB = -1, orientU = -1, orientV = -1;
-    std::vector<int> byOpposite;
-    for (std::size_t g = 0; g + 1 < groups.start.size(); ++g) {
-        const int first = groups.start[g], last = groups.start[g + 1];
-        const int n = last - first;
-        if (n == 1) continue;
-        const int* c = groups.corners.data() + first;  // sorted by corner id, hence by face
-        // Two faces on this edge with the same third vertex are the same triangle. Sorting by
-        // that vertex finds them in O(n log n) even when an edge carries very many faces.
-        byOpposite.assign(c, c + n);
-        std::sort(byOpposite.begin(), byOpposite.end(), [&](int x, int y) {
-            const int ox = cornerOpposite(tris, x), oy = cornerOpposite(tris, y);
+// Checks every edge for duplicate faces, more than two faces and disagreeing orientation, one edge
+// at a time (see forEachEdge), and reports the first problem at the end. Of each kind, the problem
+// reported is the one a reader of the input meets first: the one whose completing face (the
+// later face of the pair, the third face on the edge) comes earliest.
+class EdgeChecker {
+public:
+    explicit EdgeChecker(const std::vector<std::array<int, 3>>& tris) : tris_(tris) {}
+
+    // The corners on one edge, sorted by corner id (hence by face).
+    void check(const int* c, int n)
+    {
+        if (n == 1) return;
+        if (n == 2) {
+            // Two faces on an edge with the same third vertex are the same triangle.
+            if (cornerOpposite(tris_, c[0]) == cornerOpposite(tris_, c[1])) duplicate(c[0], c[1]);
+            if (cornerTail(tris_, c[0]) == cornerTail(tris_, c[1]) && (orientationB_ < 0 || c[1] / 3 < orientationB_)) {
+                orientationA_ = c[0] / 3;
+                orientationB_ = c[1] / 3;
+                orientU_ = cornerTail(tris_, c[0]);
+                orientV_ = cornerTip(tris_, c[0]);
+            }
+            return;
+        }
+        // Sorting by the third vertex finds duplicates in O(n log n) even when an edge carries
+        // very many faces.
+        byOpposite_.assign(c, c + n);
+        std::sort(byOpposite_.begin(), byOpposite_.end(), [&](int x, int y) {
+            const int ox = cornerOpposite(tris_, x), oy = cornerOpposite(tris_, y);
             return ox != oy ? ox < oy : x < y;
         });
         for (int i = 0; i + 1 < n; ++i) {
-            const int x = byOpposite[static_cast<std::size_t>(i)], y = byOpposite[static_cast<std::size_t>(i) + 1];
-            if (cornerOpposite(tris, x) == cornerOpposite(tris, y) && (duplicateB < 0 || y / 3 < duplicateB)) {
-                duplicateA = x / 3;
-                duplicateB = y / 3;
-            }
+            const int x = byOpposite_[static_cast<std::size_t>(i)], y = byOpposite_[static_cast<std::size_t>(i) + 1];
+            if (cornerOpposite(tris_, x) == cornerOpposite(tris_, y)) duplicate(x, y);
         }
-        if (n > 2 && (nonManifoldFace < 0 || c[2] / 3 < nonManifoldFace)) {
-            nonManifoldGroup = static_cast<int>(g);
-            nonManifoldFace = c[2] / 3;
-        }
-        if (n == 2 && cornerTail(tris, c[0]) == cornerTail(tris, c[1]) && (orientationB < 0 || c[1] / 3 < orientationB)) {
-            orientationA = c[0] / 3;
-            orientationB = c[1] / 3;
-            orientU = cornerTail(tris, c[0]);
-            orientV = cornerTip(tris, c[0]);
+        if (nonManifoldFace_ < 0 || c[2] / 3 < nonManifoldFace_) {
+            nonManifoldFace_ = c[2] / 3;
+            nonManifoldCorners_.assign(c, c + n);
         }
     }
-    if (duplicateB >= 0) {
-        fail(MeshProblemKind::DuplicateFace, duplicateB, -1,
-             faceName(duplicateB) + " has the same three vertices as " + faceName(duplicateA) + " (duplicate face)");
+
+    // Throws the first problem found, if any (duplicates, then non-manifold edges, then orientation).
+    void report(int nVertices) const
+    {
+        if (duplicateB_ >= 0) {
+            fail(MeshProblemKind::DuplicateFace, duplicateB_, -1,
+                 faceName(duplicateB_) + " has the same three vertices as " + faceName(duplicateA_) + " (duplicate face)");
+        }
+        if (nonManifoldFace_ >= 0) {
+            const std::vector<int>& c = nonManifoldCorners_;
+            const int n = static_cast<int>(c.size());
+            const int shown = std::min(n, 4);
+            std::ostringstream msg;
+            msg << "non-manifold edge between vertex " << cornerTail(tris_, c[0]) << " and vertex " << cornerTip(tris_, c[0])
+                << " is shared by " << n << " faces (at most two are allowed):";
+            for (int i = 0; i < shown; ++i) msg << (i ? ", " : " ") << faceName(c[static_cast<std::size_t>(i)] / 3);
+            if (n > shown) msg << " and " << n - shown << " more";
+            fail(MeshProblemKind::NonManifoldEdge, nonManifoldFace_, -1, msg.str());
+        }
+        if (orientationA_ >= 0) reportOrientation(tris_, nVertices, orientationA_, orientationB_, orientU_, orientV_);
     }
-    if (nonManifoldFace >= 0) {
-        const int first = groups.start[static_cast<std::size_t>(nonManifoldGroup)];
-        const int n = groups.start[static_cast<std::size_t>(nonManifoldGroup) + 1] - first;
-        const int* c = groups.corners.data() + first;
-        const int shown = std::min(n, 4);
-        std::ostringstream msg;
-        msg << "non-manifold edge between vertex " << cornerTail(tris, c[0]) << " and vertex " << cornerTip(tris, c[0])
-            << " is shared by " << n << " faces (at most two are allowed):";
-        for (int i = 0; i < shown; ++i) msg << (i ? ", " : " ") << faceName(c[i] / 3);
-        if (n > shown) msg << " and " << n - shown << " more";
-        fail(MeshProblemKind::NonManifoldEdge, nonManifoldFace, -1, msg.str());
+
+private:
+    void duplicate(int x, int y)
+    {
+        if (duplicateB_ >= 0 && y / 3 >= duplicateB_) return;
+        duplicateA_ = x / 3;
+        duplicateB_ = y / 3;
     }
-    if (orientationA >= 0) reportOrientation(tris, groups, orientationA, orientationB, orientU, orientV);
-}
+
+    const std::vector<std::array<int, 3>>& tris_;
+    int duplicateA_ = -1, duplicateB_ = -1;
+    int nonManifoldFace_ = -1;
+    std::vector<int> nonManifoldCorners_;
+    int orientationA_ = -1, orientationB_ = -1, orientU_ = -1, orientV_ = -1;
+    std::vector<int> byOpposite_;
+};
 
 }  // namespace
 
@@ -240,33 +273,38 @@ void MeshBuilder::build(Mesh& out, std::vector<Vector3> positions, const std::ve
     }
     const std::vector<std::array<int, 3>>& tris = trianglesIn;
 
-    const EdgeGroups groups = groupCornersByEdge(tris, nInput);
-    checkEdgeGroups(tris, groups);
+    // One pass over the edges checks them and numbers their halfedges: halfedge 2e is the first
+    // corner on edge e, 2e+1 the second, or a boundary halfedge (stored as −1 − its tail vertex)
+    // when the edge has one face only.
+    EdgeChecker checker(tris);
+    std::vector<int> halfedgeCorner;
+    halfedgeCorner.reserve(static_cast<std::size_t>(nFaces) * 3 + 64);
+    std::vector<int> cornerHalfedge;  // the corners sorted by edge first, then (same memory) what its name says
+    forEachEdge(tris, nInput, cornerHalfedge, [&](const int* c, int n) {
+        checker.check(c, n);
+        halfedgeCorner.push_back(c[0]);
+        halfedgeCorner.push_back(n >= 2 ? c[1] : -1 - cornerTip(tris, c[0]));
+    });
+    checker.report(nInput);
 
-    const int nEdges = static_cast<int>(groups.start.size()) - 1;
-    const int nHalfedges = 2 * nEdges;
+    const int nHalfedges = static_cast<int>(halfedgeCorner.size());
     Mesh mesh;  // moved into `out` only when everything succeeded, so a failure leaves `out` as it was
     mesh.nRealFaces_ = nFaces;
-    mesh.halfedgeNext_.assign(static_cast<std::size_t>(nHalfedges), -1);
     mesh.halfedgeVertex_.assign(static_cast<std::size_t>(nHalfedges), -1);
     mesh.halfedgeFace_.assign(static_cast<std::size_t>(nHalfedges), -1);
     mesh.vertexHalfedge_.assign(static_cast<std::size_t>(nInput), -1);
     mesh.faceHalfedge_.assign(static_cast<std::size_t>(nFaces), -1);
-
-    // Halfedges 2e (and 2e+1 when the edge is interior) are the corners of group e.
-    std::vector<int> cornerHalfedge(static_cast<std::size_t>(nFaces) * 3);
     std::vector<int> boundaryHalfedges;
-    for (int e = 0; e < nEdges; ++e) {
-        const int first = groups.start[static_cast<std::size_t>(e)];
-        const int c0 = groups.corners[static_cast<std::size_t>(first)];
-        cornerHalfedge[static_cast<std::size_t>(c0)] = 2 * e;
-        if (groups.start[static_cast<std::size_t>(e) + 1] - first == 2) {
-            cornerHalfedge[static_cast<std::size_t>(groups.corners[static_cast<std::size_t>(first) + 1])] = 2 * e + 1;
+    for (int h = 0; h < nHalfedges; ++h) {
+        const int c = halfedgeCorner[static_cast<std::size_t>(h)];
+        if (c >= 0) {
+            cornerHalfedge[static_cast<std::size_t>(c)] = h;
         } else {
-            mesh.halfedgeVertex_[static_cast<std::size_t>(2 * e + 1)] = cornerTip(tris, c0);
-            boundaryHalfedges.push_back(2 * e + 1);
+            mesh.halfedgeVertex_[static_cast<std::size_t>(h)] = -1 - c;
+            boundaryHalfedges.push_back(h);
         }
     }
+    mesh.halfedgeNext_ = std::move(halfedgeCorner);  // overwritten below: real ones now, boundary ones later
     for (int f = 0; f < nFaces; ++f) {
         for (int k = 0; k < 3; ++k) {
             const std::size_t h = static_cast<std::size_t>(cornerHalfedge[static_cast<std::size_t>(3 * f + k)]);
@@ -277,6 +315,7 @@ void MeshBuilder::build(Mesh& out, std::vector<Vector3> positions, const std::ve
         }
         mesh.faceHalfedge_[static_cast<std::size_t>(f)] = cornerHalfedge[static_cast<std::size_t>(3 * f)];
     }
+    for (int b : boundaryHalfedges) mesh.halfedgeNext_[static_cast<std::size_t>(b)] = -1;
 
     // Boundary halfedges: each boundary vertex must have exactly one leaving it.
     for (int b : boundaryHalfedges) {
@@ -302,7 +341,8 @@ void MeshBuilder::build(Mesh& out, std::vector<Vector3> positions, const std::ve
     }
 
     // A vertex whose outgoing halfedges do not form a single cycle is a bow-tie of closed fans.
-    std::vector<int> outgoingCount(static_cast<std::size_t>(nInput), 0);
+    std::vector<int> outgoingCount = std::move(cornerHalfedge);  // done with; its memory is warm
+    outgoingCount.assign(static_cast<std::size_t>(nInput), 0);
     for (int h = 0; h < nHalfedges; ++h) ++outgoingCount[static_cast<std::size_t>(mesh.halfedgeVertex_[static_cast<std::size_t>(h)])];
     for (int v = 0; v < nInput; ++v) {
         const int start = mesh.vertexHalfedge_[static_cast<std::size_t>(v)];
@@ -327,8 +367,7 @@ void MeshBuilder::build(Mesh& out, std::vector<Vector3> positions, const std::ve
         }
         mesh.vertexHalfedge_.resize(static_cast<std::size_t>(nVertices));
     }
-    mesh.position = VertexData<Vector3>(static_cast<std::size_t>(nVertices), Vector3::Zero());
-    mesh.position.raw() = std::move(positions);
+    mesh.position.raw() = std::move(positions);  // the mesh is new: no position array to replace
     mesh.texcoord = VertexData<Vector2>(static_cast<std::size_t>(nVertices), Vector2::Zero());
     mesh.vertexIndex = VertexData<int>(static_cast<std::size_t>(nVertices), -1);
 

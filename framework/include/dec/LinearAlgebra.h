@@ -65,8 +65,13 @@ public:
 
     DenseMatrix<T> solve(const RightHandSide<T>& b) const;
 
+    // Bytes held by the factor (its values and index arrays); 0 when empty.
+    std::size_t factorBytes() const;
+
     // Number of factorizations performed by all SparseFactor<T> objects so far.
     static long factorizationCount();
+    // Number of solves (one per call of solve(), whatever the number of columns) so far.
+    static long solveCount();
 
 private:
     struct Impl;

@@ -1,0 +1,118 @@
+// Sparse Cholesky on the Poisson matrix of the cotan Laplacian (one vertex grounded, as in
+// Mesh::solveScalarPoissonProblem): Eigen's SimplicialLDLT, CHOLMOD supernodal, and the backend
+// SparseFactor picks by itself, at each size; one backsolve; the memory of Laplacian + factor
+// against the factor's own size; and the whole Poisson solve of chapter 6.
+
+#include "BenchSupport.h"
+
+#include <dec/MeshGenerators.h>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+
+using namespace dec;
+using namespace dec::bench;
+
+namespace {
+
+// The grounded Laplacian of solveScalarPoissonProblem: positive definite.
+SparseMatrix<double> poissonMatrix(const Mesh& mesh)
+{
+    SparseMatrix<double> L;
+    mesh.buildLaplacian(L);
+    L.coeffRef(0, 0) *= 2.0;
+    return L;
+}
+
+// The BLAS library this process loaded (CHOLMOD's supernodal factorization runs on it).
+std::string loadedBlas()
+{
+    std::ifstream maps("/proc/self/maps");
+    for (std::string line; std::getline(maps, line);) {
+        const auto at = line.find('/');
+        if (at == std::string::npos) continue;
+        const std::string path = line.substr(at);
+        if (path.find("libblas") != std::string::npos || path.find("libopenblas") != std::string::npos) return path;
+    }
+    return "none";
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const Options options = parseOptions(argc, argv);
+    Report report(options);
+    struct Row {
+        long faces;
+        double ldlt, cholmod, automatic, solve;
+        std::string chosen;
+    };
+    std::vector<Row> rows;
+    for (const std::string& size : options.sizes) {
+        Mesh mesh = generate::icosphere(icosphereFrequency(size));
+        mesh.indexVertices();
+        const long F = mesh.nFaces();
+        std::cerr << "sparse Cholesky, icosphere " << size << ": " << F << " faces, " << mesh.nVertices() << " unknowns\n";
+        const SparseMatrix<double> A = poissonMatrix(mesh);
+        const double expected = 1e-2 * static_cast<double>(F);  // about 10 s at 1M faces for Eigen's LDLT
+        const int warmup = expected > 2000 ? 0 : options.warmup;
+
+        Row row{F, 0, 0, 0, 0, ""};
+        std::map<CholeskyBackend, double> factorMs;
+        for (CholeskyBackend backend : {CholeskyBackend::EigenLDLT, CholeskyBackend::Cholmod, CholeskyBackend::Automatic}) {
+            if (backend == CholeskyBackend::Cholmod && !cholmodAvailable()) continue;
+            SparseFactor<double> factor;
+            const Timing t = measure([&] { factor.build(A, SparseFactor<double>::Kind::Cholesky, backend); },
+                                     warmup, repetitionsFor(options, backend == CholeskyBackend::EigenLDLT ? expected : expected / 3));
+            const std::string name = backend == CholeskyBackend::Automatic ? "automatic" : backendName(backend);
+            report.result("cholesky.factor." + name, F, t,
+                          {{"backend", backendName(factor.backend())}, {"factor_mb", factor.factorBytes() / 1048576.0}});
+            factorMs[backend] = t.medianMs;
+            if (backend == CholeskyBackend::Automatic) {
+                row.chosen = backendName(factor.backend());
+                const DenseVector<double> b = DenseVector<double>::Ones(A.rows()) - DenseVector<double>::Unit(A.rows(), 0) * A.rows();
+                const Timing s = measure([&] { keep(factor.solve(b)(1, 0)); }, 1, repetitionsFor(options, expected / 50));
+                report.result("cholesky.solve.automatic", F, s, {{"backend", row.chosen}});
+                row.solve = s.medianMs;
+            }
+        }
+        row.ldlt = factorMs[CholeskyBackend::EigenLDLT];
+        row.cholmod = factorMs.count(CholeskyBackend::Cholmod) ? factorMs[CholeskyBackend::Cholmod] : row.ldlt;
+        row.automatic = factorMs[CholeskyBackend::Automatic];
+
+        // Peak memory of building the Laplacian and factoring it, against the factor's size.
+        {
+            Mesh fresh = generate::icosphere(icosphereFrequency(size));
+            fresh.indexVertices();
+            resetPeakRss();
+            const double before = currentRssMb();
+            SparseFactor<double> factor;
+            factor.build(poissonMatrix(fresh));
+            const double peak = peakRssMb() - before;
+            report.note("cholesky.peak_rss_laplacian_plus_factor_mb", peak, "MiB", F);
+            report.note("cholesky.factor_mb", factor.factorBytes() / 1048576.0, "MiB", F);
+            report.note("cholesky.peak_rss_over_factor", peak / (factor.factorBytes() / 1048576.0), "x", F);
+        }
+
+        VertexData<double> rho(static_cast<std::size_t>(mesh.nVertices()), 0.0), phi;
+        for (Vertex v : mesh.vertices()) rho[v] = v.position().z();
+        report.result("poisson.solve", F, measure([&] { mesh.solveScalarPoissonProblem(rho, phi); keep(phi[3]); }, warmup,
+                                                  repetitionsFor(options, expected / 2)));
+        rows.push_back(row);
+    }
+    report.note("blas: " + loadedBlas(), 0, "");
+    for (const Row& r : rows) {
+        const double best = std::min(r.ldlt, r.cholmod);
+        report.target("cholesky.automatic / best (" + std::to_string(r.faces) + " faces)", r.automatic / best, 1.2,
+                      "the automatically chosen factorization (" + r.chosen + ") against the faster of Eigen LDLT (" +
+                          std::to_string(r.ldlt) + " ms) and CHOLMOD supernodal (" + std::to_string(r.cholmod) + " ms)");
+    }
+    if (!rows.empty()) {
+        const Row& r = rows.back();
+        report.target("cholesky.solve / factor", r.solve / r.automatic, 0.03,
+                      "one backsolve against the factorization, automatic backend (" + std::to_string(r.faces) + " faces)");
+    }
+    return 0;
+}

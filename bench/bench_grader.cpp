@@ -1,0 +1,159 @@
+// The grader: the wall time of `grade --reference` over every chapter, and the sandbox's own
+// cost per test, measured with an empty test (the selftest task "ok", which stores one number):
+// grading 21 copies of it against grading 1 gives the cost of one more test, from which the time
+// of running the same runner directly, without the judge, is subtracted.
+//
+// Usage: bench_grader --bin DIR --root DIR [--quick] [--malloc LABEL] [--reps N]
+// (--quick leaves out the full `grade --reference` run).
+
+#include "BenchSupport.h"
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <spawn.h>
+
+extern char** environ;
+
+using namespace dec::bench;
+
+namespace {
+
+// Runs argv with stdout and stderr sent to /dev/null; returns wall milliseconds, or throws when
+// the program cannot start or is killed by a signal. `status` receives its exit status.
+double runMs(const std::vector<std::string>& argv, int& status)
+{
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    const auto start = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) throw std::runtime_error("cannot run " + argv[0] + ": " + std::strerror(error));
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (WIFSIGNALED(raw)) throw std::runtime_error(argv[0] + " was killed by signal " + std::to_string(WTERMSIG(raw)));
+    status = WEXITSTATUS(raw);
+    return ms;
+}
+
+double medianRunMs(const std::vector<std::string>& argv, int reps, int expectedStatus)
+{
+    std::vector<double> ms;
+    for (int i = 0; i <= reps; ++i) {  // the first run warms the caches and is not counted
+        int status = 0;
+        const double t = runMs(argv, status);
+        if (status != expectedStatus)
+            throw std::runtime_error(argv[0] + " exited with status " + std::to_string(status) + ", expected " +
+                                     std::to_string(expectedStatus));
+        if (i > 0) ms.push_back(t);
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+}
+
+// A spec with `copies` empty tests.
+std::string writeSpec(const std::string& dir, const std::string& root, int copies)
+{
+    nlohmann::json tests = nlohmann::json::array();
+    for (int i = 0; i < copies; ++i)
+        tests.push_back({{"id", "ok-" + std::to_string(i)},
+                         {"exercise", "Coding 1"},
+                         {"check", "selftest_value"},
+                         {"meshes", {root + "/tests/data/octahedron.obj"}},
+                         {"params", {{"task", "selftest.ok"}}}});
+    const nlohmann::json spec = {{"assignment", "selftest"},
+                                 {"title", "empty tests for timing the sandbox"},
+                                 {"defaults", {{"timeout_s", 10}, {"points", 1}, {"memory_mb", 512}}},
+                                 {"tests", tests}};
+    const std::string path = dir + "/empty-" + std::to_string(copies) + ".json";
+    std::ofstream(path) << spec.dump(1);
+    return path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::string bin, root;
+    bool quick = false;
+    std::vector<char*> rest{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--bin" && i + 1 < argc) bin = argv[++i];
+        else if (a == "--root" && i + 1 < argc) root = argv[++i];
+        else if (a == "--quick") quick = true;
+        else rest.push_back(argv[i]);
+    }
+    if (bin.empty() || root.empty()) {
+        std::cerr << "usage: bench_grader --bin DIR --root DIR [--quick] [--malloc LABEL] [--reps N]\n";
+        return 2;
+    }
+    try {
+        const Options options = parseOptions(static_cast<int>(rest.size()), rest.data());
+        Report report(options);
+        const int reps = options.reps > 0 ? options.reps : 5;
+        char dirTemplate[] = "/tmp/dec-bench-grader-XXXXXX";
+        const std::string dir = mkdtemp(dirTemplate);
+
+        // The runner alone, as the judge starts it, without the sandbox.
+        const double direct = medianRunMs({bin + "/grade-runner-selftest", "--task", "selftest.ok", "--mesh",
+                                           root + "/tests/data/octahedron.obj", "--out", dir},
+                                          4 * reps, 0);
+        const std::vector<std::string> judge = {bin + "/grade-selftest", "--runner", bin + "/grade-runner-selftest",
+                                                "--root", root, "--spec"};
+        auto withSpec = [&](int copies) {
+            std::vector<std::string> a = judge;
+            a.push_back(writeSpec(dir, root, copies));
+            return a;
+        };
+        const double one = medianRunMs(withSpec(1), reps, 0);
+        const double many = medianRunMs(withSpec(21), reps, 0);
+        const double perTest = (many - one) / 20.0;
+        const double overhead = perTest - direct;
+        std::cout << nlohmann::json({{"kind", "result"}, {"step", "grader.runner_direct"}, {"faces", 8}, {"median_ms", direct},
+                                     {"malloc", options.malloc}, {"clock", "wall"}})
+                         .dump()
+                  << '\n'
+                  << nlohmann::json({{"kind", "result"}, {"step", "grader.empty_test"}, {"faces", 8}, {"median_ms", perTest},
+                                     {"malloc", options.malloc}, {"clock", "wall"}})
+                         .dump()
+                  << std::endl;
+        std::fprintf(stderr, "  runner alone %.2f ms, one more graded empty test %.2f ms (1 test: %.1f ms, 21: %.1f ms)\n",
+                     direct, perTest, one, many);
+        report.target("grader.sandbox_overhead_per_test_ms", overhead, 5.0,
+                      "wall ms a graded empty test costs beyond running its runner directly");
+
+        if (!quick) {
+            int status = 0;
+            const double all = runMs({bin + "/grade", "--reference", "--root", root}, status);
+            std::cout << nlohmann::json({{"kind", "result"}, {"step", "grader.reference_all_chapters"}, {"faces", 0},
+                                         {"median_ms", all}, {"reps", 1}, {"exit_status", status},
+                                         {"malloc", options.malloc}, {"clock", "wall"}})
+                             .dump()
+                      << std::endl;
+            std::fprintf(stderr, "  grade --reference: %.1f s, exit status %d\n", all / 1000.0, status);
+            report.target("grader.reference_all_chapters_s", status == 0 ? all / 1000.0 : 1e9, 60.0,
+                          "wall seconds of grade --reference over every chapter (all passed: " +
+                              std::string(status == 0 ? "yes" : "NO") + ")");
+        }
+        std::filesystem::remove_all(dir);
+    } catch (const std::exception& e) {
+        std::cerr << "bench_grader: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}
