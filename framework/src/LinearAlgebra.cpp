@@ -45,6 +45,13 @@ template <class T> std::atomic<long>& factorizationCounter()
     return count;
 }
 
+// Per kind: index 0 Cholesky, 1 LU.
+template <class T> std::atomic<long>& factorizationCounter(int kind)
+{
+    static std::atomic<long> count[2] = {{0}, {0}};
+    return count[kind];
+}
+
 template <class T> std::atomic<long>& solveCounter()
 {
     static std::atomic<long> count{0};
@@ -108,6 +115,7 @@ void SparseFactor<T>::build(const SparseMatrix<T>& A, Kind kind, CholeskyBackend
     impl->kind = kind;
     impl->n = A.rows();
     ++factorizationCounter<T>();
+    ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
     if (kind == Kind::LU) {
         impl->lu.compute(A);
         if (impl->lu.info() != Eigen::Success)
@@ -152,6 +160,11 @@ template <class T> std::size_t SparseFactor<T>::factorBytes() const
     const auto& L = impl_->ldlt.matrixL().nestedExpression();
     return static_cast<std::size_t>(L.nonZeros()) * (sizeof(T) + sizeof(int)) +
            static_cast<std::size_t>(impl_->n) * (sizeof(T) + 3 * sizeof(int));  // D, column pointers, permutation
+}
+
+template <class T> long SparseFactor<T>::factorizationCount(Kind kind)
+{
+    return factorizationCounter<T>(kind == Kind::LU ? 1 : 0).load();
 }
 
 template <class T>

@@ -68,8 +68,9 @@ public:
     // Bytes held by the factor (its values and index arrays); 0 when empty.
     std::size_t factorBytes() const;
 
-    // Number of factorizations performed by all SparseFactor<T> objects so far.
+    // Number of factorizations performed by all SparseFactor<T> objects so far, and of one kind.
     static long factorizationCount();
+    static long factorizationCount(Kind kind);
     // Number of solves (one per call of solve(), whatever the number of columns) so far.
     static long solveCount();
 

@@ -57,7 +57,11 @@ struct Viewer::Impl final : WindowInput {
         redraw = true;
     }
 
-    Viewport mainViewport(int w, int h) const { return scene.planePositions.empty() ? Viewport{0, 0, w, h} : Viewport{0, 0, w / 2, h}; }
+    bool planeShown() const { return !scene.planePositions.empty(); }
+    bool surfaceShown() const { return !(planeShown() && scene.planeAlone); }
+    // The 3D view: the whole frame, its left half beside a flat view, or (flat view alone) the
+    // whole frame again, only for fitting the camera.
+    Viewport mainViewport(int w, int h) const { return planeShown() && !scene.planeAlone ? Viewport{0, 0, w / 2, h} : Viewport{0, 0, w, h}; }
     // Window frames skip multisampling on software renderers, to stay interactive; images never do.
     void drawFrame(int width, int height, bool forWindow);
     void drawOverlay(int width, int height);
@@ -76,6 +80,14 @@ struct Viewer::Impl final : WindowInput {
     void scroll(double dy) override;
     void resized() override { redraw = true; }
     void click(double x, double y, bool shift);
+    // A click at pixel (px, py) of a width × height frame.
+    void clickPixel(double px, double py, int width, int height, bool shift);
+    void fitIfPending(const Viewport& main)
+    {
+        if (!fitPending) return;
+        camera.fit(toGlm(fitCentre), static_cast<float>(fitRadius), main.aspect());
+        fitPending = false;
+    }
 
     Viewer& owner;  // the ModeContext handed to the mode
     ViewerOptions options;
@@ -186,19 +198,20 @@ void Viewer::Impl::selectVariant(int index)
 void Viewer::Impl::drawFrame(int width, int height, bool forWindow)
 {
     const Viewport main = mainViewport(width, height);
-    if (fitPending) {
-        camera.fit(toGlm(fitCentre), static_cast<float>(fitRadius), main.aspect());
-        fitPending = false;
-    }
+    fitIfPending(main);
     if (sceneDirty) {
         renderer->upload(mesh, scene, normals);
         sceneDirty = false;
     }
     renderer->beginFrame(width, height, !(forWindow && renderer->softwareRenderer()));
-    renderer->drawSurface(camera, main, display);
-    if (!scene.planePositions.empty()) {
-        renderer->drawPlane({main.width, 0, width - main.width, height}, display);
-        renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height), {0.6f, 0.6f, 0.6f, 1.0f});
+    if (!surfaceShown()) {
+        renderer->drawPlane({0, 0, width, height}, display);
+    } else {
+        renderer->drawSurface(camera, main, display);
+        if (planeShown()) {
+            renderer->drawPlane({main.width, 0, width - main.width, height}, display);
+            renderer->overlay().rect(static_cast<float>(main.width) - 1.0f, 0.0f, 2.0f, static_cast<float>(height), {0.6f, 0.6f, 0.6f, 1.0f});
+        }
     }
     drawOverlay(width, height);
 }
@@ -369,8 +382,15 @@ void Viewer::Impl::scroll(double dy)
 void Viewer::Impl::click(double x, double y, bool shift)
 {
     const double ratio = window->pixelRatio();
-    const Viewport main = mainViewport(window->framebufferWidth(), window->framebufferHeight());
-    const double px = x * ratio - main.x, py = y * ratio - main.y;
+    clickPixel(x * ratio, y * ratio, window->framebufferWidth(), window->framebufferHeight(), shift);
+}
+
+void Viewer::Impl::clickPixel(double x, double y, int width, int height, bool shift)
+{
+    if (!surfaceShown()) return;
+    const Viewport main = mainViewport(width, height);
+    fitIfPending(main);
+    const double px = x - main.x, py = y - main.y;
     if (px < 0 || py < 0 || px >= main.width || py >= main.height) return;
     const SurfacePick pick = pickSurface(mesh, camera.rayThroughPixel(px, py, main.width, main.height));
     if (!pick.hit) return;
@@ -399,6 +419,8 @@ void Viewer::typeKeys(const std::string& keys)
         impl_->trigger(*chord);
     }
 }
+
+void Viewer::click(double x, double y, int width, int height, bool shift) { impl_->clickPixel(x, y, width, height, shift); }
 
 void Viewer::run()
 {
