@@ -164,6 +164,13 @@ void Report::note(const std::string& name, double value, const std::string& unit
     std::fprintf(stderr, "  %-40s %12.4g %s\n", name.c_str(), value, unit.c_str());
 }
 
+void Report::info(const std::string& name, const std::string& text)
+{
+    const nlohmann::json j = {{"kind", "note"}, {"name", name}, {"text", text}, {"malloc", options_.malloc}};
+    std::cout << j.dump() << std::endl;
+    std::fprintf(stderr, "  %s: %s\n", name.c_str(), text.c_str());
+}
+
 volatile double keptValue = 0.0;
 
 void keep(double value) { keptValue = value; }

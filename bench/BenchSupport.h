@@ -60,6 +60,7 @@ public:
     // A target: value ≤ limit is met. `what` says in words what the value is.
     void target(const std::string& name, double value, double limit, const std::string& what);
     void note(const std::string& name, double value, const std::string& unit, long faces = 0);
+    void info(const std::string& name, const std::string& text);
 
 private:
     const Options& options_;

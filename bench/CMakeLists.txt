@@ -9,7 +9,8 @@ add_library(dec_bench_support STATIC BenchSupport.cpp)
 target_link_libraries(dec_bench_support PUBLIC dec_framework nlohmann_json::nlohmann_json)
 
 # One program per chapter or component, each linked with the reference solutions.
-set(DEC_BENCH_PROGRAMS bench_laplacian bench_halfedge bench_cholesky bench_parameterization)
+set(DEC_BENCH_PROGRAMS bench_laplacian bench_halfedge bench_cholesky bench_parameterization
+                       bench_vectorfields)
 foreach(_name ${DEC_BENCH_PROGRAMS})
   add_executable(${_name} ${_name}.cpp)
   dec_link_exercises(${_name} reference)

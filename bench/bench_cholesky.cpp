@@ -7,6 +7,7 @@
 
 #include <dec/MeshGenerators.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -38,10 +39,32 @@ std::string loadedBlas()
     return "none";
 }
 
+// Eigen LDLT against CHOLMOD over a range of icosphere sizes, to place chooseCholeskyBackend's
+// threshold: prints "unknowns  ldlt_ms  cholmod_ms" (medians of 3) and exits.
+int crossover()
+{
+    std::printf("%9s %9s %12s %12s\n", "faces", "unknowns", "ldlt ms", "cholmod ms");
+    for (int frequency : {16, 22, 28, 36, 45, 56, 71, 90, 112, 141}) {
+        Mesh mesh = generate::icosphere(frequency);
+        mesh.indexVertices();
+        const SparseMatrix<double> A = poissonMatrix(mesh);
+        double ms[2];
+        int i = 0;
+        for (CholeskyBackend backend : {CholeskyBackend::EigenLDLT, CholeskyBackend::Cholmod}) {
+            SparseFactor<double> factor;
+            ms[i++] = measure([&] { factor.build(A, SparseFactor<double>::Kind::Cholesky, backend); }, 1, 3).medianMs;
+        }
+        std::printf("%9d %9ld %12.2f %12.2f\n", mesh.nFaces(), static_cast<long>(A.rows()), ms[0], ms[1]);
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    if (argc == 2 && std::string(argv[1]) == "--crossover") return cholmodAvailable() ? crossover() : 1;
     const Options options = parseOptions(argc, argv);
     Report report(options);
     struct Row {
@@ -102,7 +125,7 @@ int main(int argc, char** argv)
                                                   repetitionsFor(options, expected / 2)));
         rows.push_back(row);
     }
-    report.note("blas: " + loadedBlas(), 0, "");
+    report.info("blas", loadedBlas());
     for (const Row& r : rows) {
         const double best = std::min(r.ldlt, r.cholmod);
         report.target("cholesky.automatic / best (" + std::to_string(r.faces) + " faces)", r.automatic / best, 1.2,
