@@ -19,6 +19,9 @@ using namespace dec::viewer;
 
 enum Variant { Flatten = 0, Checker = 1, DistortionView = 2 };
 
+// The flatten view starts with the wireframe on up to this many faces (key w toggles it).
+constexpr int kWireframeFaces = 20000;
+
 class ParameterizationMode final : public Mode {
 public:
     std::string title() const override { return "chapter 7: conformal parameterization"; }
@@ -57,8 +60,8 @@ public:
         if (!flattened_) return "";
         std::ostringstream s;
         if (planeAlone_ && variant_ != Checker) s << "flat view alone  |  ";
-        s << "distortion mean " << formatValue(summary_.meanDistortion) << ", max " << formatValue(summary_.maxDistortion)
-          << ", " << summary_.flippedFaces << " flipped";
+        s << "distortion mean " << formatValue(summary_.meanDistortion) << ", max "
+          << formatValue(summary_.maxDistortion) << ", " << summary_.flippedFaces << " flipped";
         if (variant_ != DistortionView) s << "  |  " << squares_ << " squares";
         return s.str();
     }
@@ -89,7 +92,8 @@ private:
         summary_ = summarizeDistortion(mesh, uv_);
         flattened_ = true;
         if (summary_.flippedFaces > 0)
-            context.message(std::to_string(summary_.flippedFaces) + " triangles are flipped by the flattening (first: face " +
+            context.message(std::to_string(summary_.flippedFaces) +
+                            " triangles are flipped by the flattening (first: face " +
                             std::to_string(summary_.firstFlippedFace) + "; magenta in the distortion view)");
         return true;
     }
@@ -111,7 +115,8 @@ private:
     {
         Scene& scene = context.scene();
         scene.clear();
-        context.setWireframe(variant_ == Flatten);
+        // The edges show how triangles map, as long as they are a few pixels apart (and cheap to draw).
+        context.setWireframe(variant_ == Flatten && context.mesh().nFaces() <= kWireframeFaces);
         if (ensureFlattened(context)) {
             Mesh& mesh = context.mesh();
             mesh.texcoord = uv_;  // the checkerboard is drawn in the mesh's own texture coordinates
