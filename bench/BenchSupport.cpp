@@ -137,6 +137,23 @@ Timing measure(const std::function<void()>& step, int warmup, int reps, const st
     return t;
 }
 
+Timing summarize(const std::vector<Timing>& runs)
+{
+    std::vector<double> cpu, wall;
+    for (const Timing& r : runs) {
+        cpu.push_back(r.medianMs);
+        wall.push_back(r.wallMedianMs);
+    }
+    Timing t;
+    t.reps = static_cast<int>(runs.size());
+    if (runs.empty()) return t;
+    t.medianMs = median(cpu);
+    t.minMs = *std::min_element(cpu.begin(), cpu.end());
+    t.maxMs = *std::max_element(cpu.begin(), cpu.end());
+    t.wallMedianMs = median(wall);
+    return t;
+}
+
 void Report::result(const std::string& step, long faces, const Timing& t, nlohmann::json extra)
 {
     nlohmann::json j = {{"kind", "result"}, {"step", step},      {"faces", faces},       {"median_ms", t.medianMs},

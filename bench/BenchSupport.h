@@ -46,6 +46,9 @@ struct Timing {
 // Runs `prepare` (untimed) and then `step` (timed) warmup + reps times; medians over the reps.
 Timing measure(const std::function<void()>& step, int warmup, int reps, const std::function<void()>& prepare = {});
 
+// One Timing from single-run Timings (medians of their CPU and wall times, min, max).
+Timing summarize(const std::vector<Timing>& runs);
+
 // Peak resident set size of this process in MiB, and a reset of that peak to the current size
 // (Linux's /proc/self/clear_refs; false when not supported).
 double peakRssMb();

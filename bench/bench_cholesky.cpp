@@ -8,6 +8,7 @@
 #include <dec/MeshGenerators.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -40,11 +41,13 @@ std::string loadedBlas()
 }
 
 // Eigen LDLT against CHOLMOD over a range of icosphere sizes, to place chooseCholeskyBackend's
-// threshold: prints "unknowns  ldlt_ms  cholmod_ms" (medians of 3) and exits.
-int crossover()
+// threshold: prints "faces  unknowns  ldlt_ms  cholmod_ms" (medians of 5) for the given icosphere
+// frequencies (a default range when none) and exits.
+int crossover(std::vector<int> frequencies)
 {
-    std::printf("%9s %9s %12s %12s\n", "faces", "unknowns", "ldlt ms", "cholmod ms");
-    for (int frequency : {16, 22, 28, 36, 45, 56, 71, 90, 112, 141}) {
+    if (frequencies.empty()) frequencies = {16, 22, 28, 36, 45, 56, 71, 90, 112, 141};
+    std::printf("blas: %s\n%9s %9s %12s %12s\n", loadedBlas().c_str(), "faces", "unknowns", "ldlt ms", "cholmod ms");
+    for (int frequency : frequencies) {
         Mesh mesh = generate::icosphere(frequency);
         mesh.indexVertices();
         const SparseMatrix<double> A = poissonMatrix(mesh);
@@ -52,7 +55,7 @@ int crossover()
         int i = 0;
         for (CholeskyBackend backend : {CholeskyBackend::EigenLDLT, CholeskyBackend::Cholmod}) {
             SparseFactor<double> factor;
-            ms[i++] = measure([&] { factor.build(A, SparseFactor<double>::Kind::Cholesky, backend); }, 1, 3).medianMs;
+            ms[i++] = measure([&] { factor.build(A, SparseFactor<double>::Kind::Cholesky, backend); }, 1, 5).medianMs;
         }
         std::printf("%9d %9ld %12.2f %12.2f\n", mesh.nFaces(), static_cast<long>(A.rows()), ms[0], ms[1]);
         std::fflush(stdout);
@@ -64,7 +67,11 @@ int crossover()
 
 int main(int argc, char** argv)
 {
-    if (argc == 2 && std::string(argv[1]) == "--crossover") return cholmodAvailable() ? crossover() : 1;
+    if (argc >= 2 && std::string(argv[1]) == "--crossover") {
+        std::vector<int> frequencies;
+        for (int i = 2; i < argc; ++i) frequencies.push_back(std::atoi(argv[i]));
+        return cholmodAvailable() ? crossover(frequencies) : 1;
+    }
     const Options options = parseOptions(argc, argv);
     Report report(options);
     struct Row {

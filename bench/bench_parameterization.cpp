@@ -8,6 +8,7 @@
 #include <dec/ConformalParameterization.h>
 #include <dec/MeshGenerators.h>
 
+#include <algorithm>
 #include <iostream>
 
 using namespace dec;
@@ -17,7 +18,7 @@ int main(int argc, char** argv)
 {
     const Options options = parseOptions(argc, argv);
     Report report(options);
-    double factorMs = 0, solveMs = 0, eigMs = 0, iterations = 0, factorizations = 0;
+    double iterationsTotalMs = 0, solveMs = 0, iterations = 0, factorizations = 0;
     long targetFaces = 0;
     for (const std::string& size : options.sizes) {
         Mesh mesh = generate::curvedPatch(diskRings(size), 1.0);
@@ -33,31 +34,39 @@ int main(int argc, char** argv)
         // smallestEig factors E + εI; the same shift here (ε is tiny against the diagonal).
         const SparseMatrix<Complex> shifted = E + Complex(1e-12 * std::abs(E.coeff(0, 0))) * identity<Complex>(E.rows());
         SparseFactor<Complex> factor;
-        const Timing factorTime = measure([&] { factor.build(shifted); }, warmup, repetitionsFor(options, expected));
-        report.result("scp.factor", F, factorTime, {{"backend", backendName(factor.backend())}});
+        factor.build(shifted);
         const DenseMatrix<Complex> x = ConformalParameterization::startingVector(mesh.nVertices());
         const Timing solveTime = measure([&] { keep(std::abs(factor.solve(x)(1, 0))); }, 1, repetitionsFor(options, expected / 20));
-        report.result("scp.backsolve", F, solveTime);
 
-        long solvesBefore = 0, factorizationsBefore = 0, runs = 0;
-        const Timing eig = measure([&] {
-            keep(std::abs(smallestEig<Complex>(E, x)(0, 0)));
-            ++runs;
-        }, warmup, repetitionsFor(options, 1.5 * expected), [&] {
-            if (runs == 0) {
-                solvesBefore = SparseFactor<Complex>::solveCount();
-                factorizationsBefore = SparseFactor<Complex>::factorizationCount();
-            }
-        });
+        // Paired repetitions: a fresh factorization as smallestEig makes it, then smallestEig itself;
+        // the iterations' cost is the median of the differences, so drifts in machine load cancel.
+        const int reps = repetitionsFor(options, 2.5 * expected);
+        std::vector<Timing> factorRuns, eigRuns;
+        std::vector<double> differences;
+        const long solvesBefore = SparseFactor<Complex>::solveCount();
+        const long factorizationsBefore = SparseFactor<Complex>::factorizationCount();
+        for (int i = 0; i < reps + warmup; ++i) {
+            const Timing f = measure([&] { SparseFactor<Complex> fresh; fresh.build(shifted); keep(fresh.size()); }, 0, 1);
+            const Timing e = measure([&] { keep(std::abs(smallestEig<Complex>(E, x)(0, 0))); }, 0, 1);
+            if (i < warmup) continue;
+            factorRuns.push_back(f);
+            eigRuns.push_back(e);
+            differences.push_back(e.medianMs - f.medianMs);
+        }
+        const long runs = reps + warmup;
         const double perRunSolves = static_cast<double>(SparseFactor<Complex>::solveCount() - solvesBefore) / runs;
         const double perRunFactorizations =
-            static_cast<double>(SparseFactor<Complex>::factorizationCount() - factorizationsBefore) / runs;
+            static_cast<double>(SparseFactor<Complex>::factorizationCount() - factorizationsBefore - runs) / runs;
+        const Timing factorTime = summarize(factorRuns), eig = summarize(eigRuns);
+        report.result("scp.factor", F, factorTime, {{"backend", backendName(factor.backend())}});
+        report.result("scp.backsolve", F, solveTime);
         report.result("scp.smallest_eig", F, eig, {{"iterations", perRunSolves}, {"factorizations", perRunFactorizations}});
+        std::sort(differences.begin(), differences.end());
+        const double iterationsMs = differences[differences.size() / 2];
         report.result("scp.update", F, measure([&] { scp.update(); keep(mesh.texcoord[1].x()); }, warmup,
                                                 repetitionsFor(options, 1.5 * expected)));
-        factorMs = factorTime.medianMs;
+        iterationsTotalMs = iterationsMs;
         solveMs = solveTime.medianMs;
-        eigMs = eig.medianMs;
         iterations = perRunSolves;
         factorizations = perRunFactorizations;
         targetFaces = F;
@@ -65,8 +74,9 @@ int main(int argc, char** argv)
     if (targetFaces > 0) {
         const std::string at = " (" + std::to_string(targetFaces) + " faces)";
         report.target("scp.factorizations_per_eig", factorizations, 1.0, "factorizations per smallestEig call" + at);
-        report.target("scp.iteration / backsolve", (eigMs - factorMs) / (iterations * solveMs), 1.5,
-                      "cost of one inverse power iteration (smallestEig minus its factorization, per iteration) "
+        report.target("scp.iteration / backsolve", iterationsTotalMs / (iterations * solveMs), 1.5,
+                      "cost of one inverse power iteration (smallestEig minus a factorization, median of paired runs, per "
+                      "iteration) "
                       "against one backsolve; " + std::to_string(iterations) + " iterations" + at);
     }
     return 0;

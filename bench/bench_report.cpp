@@ -77,7 +77,7 @@ int main(int argc, char** argv)
         }
     }
     json out = {{"date", today()}, {"machine", machine()},
-                {"clock", "process CPU time (user + system) of single-threaded steps; wall time for grader.*"},
+                {"clock", "process CPU time (user + system) of single-threaded steps; for grader.* CPU of the judge and its runners, wall for *_wall and grader.reference_all_chapters"},
                 {"results", json::array()}, {"targets", json::array()}, {"targets_hugetlb", json::array()},
                 {"notes", json::array()}};
     std::vector<std::string> labels;
@@ -118,7 +118,7 @@ int main(int argc, char** argv)
     std::printf("Benchmarks of the reference solutions, %s\n", out["date"].get<std::string>().c_str());
     std::printf("machine: %s, %ld cores, %s\n", out["machine"]["cpu"].get<std::string>().c_str(),
                 out["machine"]["cores"].get<long>(), out["machine"]["memory"].get<std::string>().c_str());
-    std::printf("medians in ms of process CPU time (wall for grader.*); columns: malloc setting\n\n");
+    std::printf("medians in ms of process CPU time (grader.*: CPU of judge + runners, wall where named so); columns: malloc setting\n\n");
     std::printf("%-36s %9s", "step", "faces");
     for (const std::string& l : labels) std::printf(" %12s", l.c_str());
     std::printf("\n");

@@ -102,6 +102,15 @@ int main(int argc, char** argv)
             keep(hd.extractHarmonicPart(omega, alpha, beta).norm());
         }, warmup, repetitionsFor(options, 3 * expected));
         report.result("hodge.decomposition", F, hodge);
+        // Where it goes: the 0-form potential (Cholesky, |V| unknowns) and the 2-form potential (LU
+        // as the notes prescribe, |F| ≈ 2|V| unknowns).
+        {
+            HodgeDecomposition hd(mesh);
+            report.result("hodge.zero_form_potential", F, measure([&] { keep(hd.computeZeroFormPotential(omega)[1]); },
+                                                                  warmup, repetitionsFor(options, expected)));
+            report.result("hodge.two_form_potential", F, measure([&] { keep(hd.computeTwoFormPotential(omega)[1]); },
+                                                                 warmup, repetitionsFor(options, 2 * expected)));
+        }
 
         DenseVector<double> angles;
         const Timing connection = measure([&] {

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <string>
 
 namespace dec {
 
@@ -20,11 +21,14 @@ bool cholmodAvailable()
 #endif
 }
 
-// Measured on the project's benchmark machine: Eigen's simplicial LDLT wins below roughly 50k
-// unknowns (100k triangles), CHOLMOD's supernodal factorization above.
+// Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS) beats Eigen's simplicial
+// LDLT on mesh Laplacians; measured with `bench_cholesky --crossover` (bench/README.md): the two
+// are level between about 64k and 72k unknowns, Eigen is faster below, CHOLMOD faster above.
+constexpr long kCholmodFromUnknowns = 70000;
+
 CholeskyBackend chooseCholeskyBackend(long n)
 {
-    return cholmodAvailable() && n >= 50000 ? CholeskyBackend::Cholmod : CholeskyBackend::EigenLDLT;
+    return cholmodAvailable() && n >= kCholmodFromUnknowns ? CholeskyBackend::Cholmod : CholeskyBackend::EigenLDLT;
 }
 
 std::string backendName(CholeskyBackend backend)
@@ -34,7 +38,9 @@ std::string backendName(CholeskyBackend backend)
     case CholeskyBackend::Cholmod: return "cholmod-supernodal";
     case CholeskyBackend::Automatic: break;
     }
-    return cholmodAvailable() ? "automatic (eigen-ldlt below 50000 unknowns, cholmod-supernodal above)" : "eigen-ldlt";
+    return cholmodAvailable() ? "automatic (eigen-ldlt below " + std::to_string(kCholmodFromUnknowns) +
+                                    " unknowns, cholmod-supernodal from there)"
+                              : "eigen-ldlt";
 }
 
 namespace {

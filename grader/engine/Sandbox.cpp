@@ -233,8 +233,13 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
         dup2(in, 0);
         dup2(out, 1);
         dup2(err, 2);
-        for (int fd = 3; fd < 4096; ++fd)
-            if (fd != report[1]) close(fd);
+        // Every inherited descriptor but the report pipe: two close_range calls, since one
+        // close() per possible descriptor costs milliseconds of system calls in a virtual machine.
+        const unsigned keep = static_cast<unsigned>(report[1]);
+        if ((keep > 3 && close_range(3, keep - 1, 0) != 0) || close_range(keep + 1, ~0U, 0) != 0) {
+            for (int fd = 3; fd < 4096; ++fd)
+                if (fd != report[1]) close(fd);
+        }
         if (user.active) {
             if (setgroups(0, nullptr) != 0 || setgid(user.gid) != 0 || setuid(user.uid) != 0)
                 childFail(report[1], "drop privileges");
