@@ -8,8 +8,10 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 using namespace dec;
 
@@ -74,10 +76,17 @@ TEST_CASE("Coding 4: nonzeros only on edges and the diagonal, every diagonal ent
         Mesh& m = t.mesh;
         const SparseMatrix<double> L = test::laplacianInVertexOrder(m);
         std::set<std::pair<int, int>> edges;
+        // Edges whose weight is not zero in exact arithmetic (the diagonals of generate::torus's
+        // planar isosceles trapezoids have cot α = −cot β, so rounding decides whether they show up).
+        std::vector<double> weights;
         for (Edge e : m.edges()) {
             edges.insert({e.halfedge().vertex().index(), e.halfedge().tipVertex().index()});
             edges.insert({e.halfedge().tipVertex().index(), e.halfedge().vertex().index()});
+            weights.push_back(std::abs(0.5 * (e.halfedge().cotan() + e.halfedge().flip().cotan())));
         }
+        const double largestWeight = *std::max_element(weights.begin(), weights.end());
+        const long nonzeroWeights =
+            std::count_if(weights.begin(), weights.end(), [&](double w) { return w > 1e-9 * largestWeight; });
         int offDiagonal = 0;
         for (int k = 0; k < L.outerSize(); ++k)
             for (SparseMatrix<double>::InnerIterator it(L, k); it; ++it) {
@@ -90,7 +99,7 @@ TEST_CASE("Coding 4: nonzeros only on edges and the diagonal, every diagonal ent
                 }
             }
         CHECK(offDiagonal <= 2 * m.nEdges());
-        CHECK(offDiagonal >= 2 * m.nEdges() - 2);  // a weight may vanish exactly only by accident
+        CHECK(offDiagonal >= 2 * nonzeroWeights);
     }
 }
 
