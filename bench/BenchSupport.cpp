@@ -63,7 +63,8 @@ int repetitionsFor(const Options& options, double expectedMs)
     if (expectedMs < 20) return 21;
     if (expectedMs < 200) return 11;
     if (expectedMs < 2000) return 5;
-    return 3;
+    if (expectedMs < 20000) return 3;
+    return 1;  // steps of half a minute and more: one run, or the full benchmark takes far too long
 }
 
 namespace {

@@ -28,7 +28,7 @@ int icosphereFrequency(const std::string& size);
 // Rings of the generated disk / curved patch of about that many faces (F = 6 rings²).
 int diskRings(const std::string& size);
 
-// Repetitions for a step of about `expectedMs` per run: many for fast steps, at least 3.
+// Repetitions for a step of about `expectedMs` per run: many for fast steps, 3 for slow ones, 1 from 20 s.
 int repetitionsFor(const Options& options, double expectedMs);
 
 // Times are the process's CPU time (user + system, page faults included): for these single-threaded

@@ -38,7 +38,7 @@ int main(int argc, char** argv)
         const DenseMatrix<Complex> x = ConformalParameterization::startingVector(mesh.nVertices());
         const Timing solveTime = measure([&] { keep(std::abs(factor.solve(x)(1, 0))); }, 1, repetitionsFor(options, expected / 20));
 
-        // Paired repetitions: a fresh factorization as smallestEig makes it, then smallestEig itself;
+        // Paired repetitions: forming E + εI and factoring it, as smallestEig does, then smallestEig itself;
         // the iterations' cost is the median of the differences, so drifts in machine load cancel.
         const int reps = repetitionsFor(options, 2.5 * expected);
         std::vector<Timing> factorRuns, eigRuns;
@@ -46,7 +46,11 @@ int main(int argc, char** argv)
         const long solvesBefore = SparseFactor<Complex>::solveCount();
         const long factorizationsBefore = SparseFactor<Complex>::factorizationCount();
         for (int i = 0; i < reps + warmup; ++i) {
-            const Timing f = measure([&] { SparseFactor<Complex> fresh; fresh.build(shifted); keep(fresh.size()); }, 0, 1);
+            const Timing f = measure([&] {
+                SparseFactor<Complex> fresh;
+                fresh.build(E + Complex(1e-12 * std::abs(E.coeff(0, 0))) * identity<Complex>(E.rows()));
+                keep(fresh.size());
+            }, 0, 1);
             const Timing e = measure([&] { keep(std::abs(smallestEig<Complex>(E, x)(0, 0))); }, 0, 1);
             if (i < warmup) continue;
             factorRuns.push_back(f);

@@ -14,6 +14,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 using namespace dec;
 using namespace dec::bench;
@@ -95,22 +97,30 @@ int main(int argc, char** argv)
                                               options.warmup, repetitionsFor(options, 1e-4 * F)));
 
         const DenseVector<double> omega = testOneForm(mesh);
-        const Timing hodge = measure([&] {
-            HodgeDecomposition hd(mesh);
-            const DenseVector<double> alpha = hd.computeZeroFormPotential(omega);
-            const DenseVector<double> beta = hd.computeTwoFormPotential(omega);
-            keep(hd.extractHarmonicPart(omega, alpha, beta).norm());
-        }, warmup, repetitionsFor(options, 3 * expected));
-        report.result("hodge.decomposition", F, hodge);
-        // Where it goes: the 0-form potential (Cholesky, |V| unknowns) and the 2-form potential (LU
-        // as the notes prescribe, |F| ≈ 2|V| unknowns).
-        {
-            HodgeDecomposition hd(mesh);
-            report.result("hodge.zero_form_potential", F, measure([&] { keep(hd.computeZeroFormPotential(omega)[1]); },
-                                                                  warmup, repetitionsFor(options, expected)));
-            report.result("hodge.two_form_potential", F, measure([&] { keep(hd.computeTwoFormPotential(omega)[1]); },
-                                                                 warmup, repetitionsFor(options, 2 * expected)));
+        // The decomposition timed piece by piece in each repetition: the operators (constructor), the
+        // 0-form potential (Cholesky, |V| unknowns), the 2-form potential (LU as the notes prescribe,
+        // |F| ≈ 2|V| unknowns) and the harmonic rest; hodge.decomposition is their sum.
+        std::vector<Timing> total, zero, two;
+        const int hodgeReps = repetitionsFor(options, 20 * expected);
+        for (int i = 0; i < hodgeReps + (warmup > 0 ? 1 : 0); ++i) {
+            std::unique_ptr<HodgeDecomposition> hd;
+            DenseVector<double> alpha, beta;
+            const Timing build = measure([&] { hd = std::make_unique<HodgeDecomposition>(mesh); }, 0, 1);
+            const Timing z = measure([&] { alpha = hd->computeZeroFormPotential(omega); }, 0, 1);
+            const Timing t = measure([&] { beta = hd->computeTwoFormPotential(omega); }, 0, 1);
+            const Timing h = measure([&] { keep(hd->extractHarmonicPart(omega, alpha, beta).norm()); }, 0, 1);
+            if (i == 0 && warmup > 0) continue;
+            Timing sum = build;
+            sum.medianMs = build.medianMs + z.medianMs + t.medianMs + h.medianMs;
+            sum.wallMedianMs = build.wallMedianMs + z.wallMedianMs + t.wallMedianMs + h.wallMedianMs;
+            total.push_back(sum);
+            zero.push_back(z);
+            two.push_back(t);
         }
+        const Timing hodge = summarize(total);
+        report.result("hodge.decomposition", F, hodge);
+        report.result("hodge.zero_form_potential", F, summarize(zero));
+        report.result("hodge.two_form_potential", F, summarize(two));
 
         DenseVector<double> angles;
         const Timing connection = measure([&] {
