@@ -16,7 +16,7 @@ function(dec_add_test_suite name folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(${name} PRIVATE Catch2::Catch2 dec_framework nlohmann_json::nlohmann_json ${ARGN})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600)
 endfunction()
 
 dec_add_test_suite(test_framework framework)
@@ -27,6 +27,7 @@ if(DEC_HAVE_SOLUTIONS)
   dec_add_test_suite(test_reference reference)
   if(TARGET test_reference)
     dec_link_exercises(test_reference reference)
+    target_include_directories(test_reference PRIVATE ${CMAKE_SOURCE_DIR}/grader)  # checks/IndependentHomology.h
   endif()
 endif()
 # tests/viewer: the viewer core without a GL context; viewer/screenshots: rendered frames (Xvfb).
@@ -39,4 +40,16 @@ if(TARGET dec_viewer)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
+endif()
+
+# README.md: every command of its code blocks is run here or names the test that runs it. (Not in
+# a student release, which has neither the reference build nor the instructors' tests.)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/readme/check-readme-commands)
+  add_test(NAME readme_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/check-readme-commands ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(readme_commands PROPERTIES TIMEOUT 300)
+endif()
+# handouts/: the committed figures match scripts/make-figures, which still renders (Xvfb).
+if(TARGET viewer-reference AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/handouts/check-figures)
+  add_test(NAME handout_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/handouts/check-figures ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(handout_figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
