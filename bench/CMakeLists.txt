@@ -24,4 +24,14 @@ target_link_libraries(bench_grader PRIVATE dec_bench_support)
 add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json)
 
-add_custom_target(benchmarks DEPENDS ${DEC_BENCH_PROGRAMS} bench_grader bench_report)
+# Sparse LU backends on the Hodge 2-form system (not part of scripts/bench; it placed the LU threshold).
+add_executable(bench_lu bench_lu.cpp)
+dec_link_exercises(bench_lu reference)
+target_link_libraries(bench_lu PRIVATE dec_bench_support)
+if(DEC_HAVE_UMFPACK)
+  target_compile_definitions(bench_lu PRIVATE DEC_HAVE_UMFPACK)
+  target_include_directories(bench_lu PRIVATE ${UMFPACK_INCLUDE_DIR})
+  target_link_libraries(bench_lu PRIVATE ${UMFPACK_LIBRARY})
+endif()
+
+add_custom_target(benchmarks DEPENDS ${DEC_BENCH_PROGRAMS} bench_lu bench_grader bench_report)

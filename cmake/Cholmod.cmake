@@ -1,15 +1,27 @@
-# SuiteSparse's CHOLMOD, when installed, backs large sparse Cholesky factorizations; otherwise
-# Eigen's SimplicialLDLT does all of them. The configure step says which.
+# SuiteSparse, when installed: CHOLMOD backs large sparse Cholesky factorizations and UMFPACK
+# large sparse LU factorizations; otherwise Eigen's SimplicialLDLT and SparseLU do all of them.
+# DEC_USE_CHOLMOD=OFF turns both off. The configure step says which.
 set(DEC_HAVE_CHOLMOD OFF)
+set(DEC_HAVE_UMFPACK OFF)
 if(DEC_USE_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(CHOLMOD_LIBRARY cholmod)
   if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
     set(DEC_HAVE_CHOLMOD ON)
   endif()
+  find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
+  find_library(UMFPACK_LIBRARY umfpack)
+  if(UMFPACK_INCLUDE_DIR AND UMFPACK_LIBRARY)
+    set(DEC_HAVE_UMFPACK ON)
+  endif()
 endif()
 if(DEC_HAVE_CHOLMOD)
   message(STATUS "Sparse Cholesky: CHOLMOD (${CHOLMOD_LIBRARY}) for large systems, Eigen SimplicialLDLT for small ones")
 else()
   message(STATUS "Sparse Cholesky: Eigen SimplicialLDLT only (CHOLMOD not found; apt-get install libsuitesparse-dev to use it)")
+endif()
+if(DEC_HAVE_UMFPACK)
+  message(STATUS "Sparse LU: UMFPACK (${UMFPACK_LIBRARY}) for large systems, Eigen SparseLU for small ones")
+else()
+  message(STATUS "Sparse LU: Eigen SparseLU only (UMFPACK not found; apt-get install libsuitesparse-dev to use it)")
 endif()

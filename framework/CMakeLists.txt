@@ -9,6 +9,11 @@ if(DEC_HAVE_CHOLMOD)
   target_include_directories(dec_framework PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(dec_framework PRIVATE ${CHOLMOD_LIBRARY})
 endif()
+if(DEC_HAVE_UMFPACK)
+  target_compile_definitions(dec_framework PRIVATE DEC_HAVE_UMFPACK)
+  target_include_directories(dec_framework PRIVATE ${UMFPACK_INCLUDE_DIR})
+  target_link_libraries(dec_framework PRIVATE ${UMFPACK_LIBRARY})
+endif()
 
 # The OpenGL viewer core (GLFW + OpenGL 3.3 + GLM), when those are installed.
 if(DEC_BUILD_VIEWER)

@@ -5,6 +5,9 @@
 #ifdef DEC_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
+#ifdef DEC_HAVE_UMFPACK
+#include <Eigen/UmfPackSupport>
+#endif
 
 #include <atomic>
 #include <cmath>
@@ -41,6 +44,36 @@ std::string backendName(CholeskyBackend backend)
     return cholmodAvailable() ? "automatic (eigen-ldlt below " + std::to_string(kCholmodFromUnknowns) +
                                     " unknowns, cholmod-supernodal from there)"
                               : "eigen-ldlt";
+}
+
+bool umfpackAvailable()
+{
+#ifdef DEC_HAVE_UMFPACK
+    return true;
+#else
+    return false;
+#endif
+}
+
+// Unknowns from which UMFPACK beats Eigen's SparseLU (COLAMD) on the Hodge decomposition's 2-form
+// system d1 star1⁻¹ d1ᵀ; measured with `bench_lu` (bench/README.md).
+constexpr long kUmfpackFromUnknowns = 0;
+
+LUBackend chooseLUBackend(long n)
+{
+    return umfpackAvailable() && n >= kUmfpackFromUnknowns ? LUBackend::Umfpack : LUBackend::EigenSparseLU;
+}
+
+std::string backendName(LUBackend backend)
+{
+    switch (backend) {
+    case LUBackend::EigenSparseLU: return "eigen-sparselu";
+    case LUBackend::Umfpack: return "umfpack";
+    case LUBackend::Automatic: break;
+    }
+    if (!umfpackAvailable()) return "eigen-sparselu";
+    if (kUmfpackFromUnknowns <= 0) return "umfpack";
+    return "automatic (eigen-sparselu below " + std::to_string(kUmfpackFromUnknowns) + " unknowns, umfpack from there)";
 }
 
 namespace {
@@ -89,6 +122,7 @@ template <class T>
 struct SparseFactor<T>::Impl {
     Kind kind = Kind::Cholesky;
     CholeskyBackend backend = CholeskyBackend::EigenLDLT;
+    LUBackend luBackend = LUBackend::EigenSparseLU;
     long n = 0;
     Eigen::SimplicialLDLT<SparseMatrix<T>> ldlt;
     Eigen::SparseLU<SparseMatrix<T>, Eigen::COLAMDOrdering<int>> lu;
@@ -106,6 +140,19 @@ struct SparseFactor<T>::Impl {
     };
     Cholmod cholmod;
 #endif
+#ifdef DEC_HAVE_UMFPACK
+    // Eigen's UMFPACK wrapper, opened up to read the size of the factor. It keeps pointers to the
+    // matrix it factored (UMFPACK's solve refines iteratively with A), so the factor owns a copy.
+    struct Umfpack : Eigen::UmfPackLU<SparseMatrix<T>> {
+        std::size_t bytes() const
+        {
+            const auto& info = this->m_umfpackInfo;
+            return static_cast<std::size_t>(info[UMFPACK_NUMERIC_SIZE] * info[UMFPACK_SIZE_OF_UNIT]);
+        }
+    };
+    SparseMatrix<T> umfpackMatrix;
+    Umfpack umfpack;
+#endif
 };
 
 template <class T> SparseFactor<T>::SparseFactor() = default;
@@ -116,6 +163,17 @@ template <class T> SparseFactor<T>& SparseFactor<T>::operator=(SparseFactor&&) n
 template <class T>
 void SparseFactor<T>::build(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend)
 {
+    compute(A, kind, backend, LUBackend::Automatic);
+}
+
+template <class T> void SparseFactor<T>::buildLU(const SparseMatrix<T>& A, LUBackend backend)
+{
+    compute(A, Kind::LU, CholeskyBackend::Automatic, backend);
+}
+
+template <class T>
+void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend)
+{
     requireSquare(A.rows(), A.cols(), "SparseFactor::build");
     auto impl = std::make_unique<Impl>();
     impl->kind = kind;
@@ -123,9 +181,24 @@ void SparseFactor<T>::build(const SparseMatrix<T>& A, Kind kind, CholeskyBackend
     ++factorizationCounter<T>();
     ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
     if (kind == Kind::LU) {
-        impl->lu.compute(A);
-        if (impl->lu.info() != Eigen::Success)
-            throw LinearAlgebraError("LU factorization failed: the matrix is singular (" + impl->lu.lastErrorMessage() + ")");
+        impl->luBackend = luBackend == LUBackend::Automatic ? chooseLUBackend(A.rows()) : luBackend;
+#ifdef DEC_HAVE_UMFPACK
+        if (impl->luBackend == LUBackend::Umfpack) {
+            impl->umfpackMatrix = A;
+            impl->umfpackMatrix.makeCompressed();
+            impl->umfpack.compute(impl->umfpackMatrix);
+            if (impl->umfpack.info() != Eigen::Success)
+                throw LinearAlgebraError("LU factorization failed: the matrix is singular (UMFPACK status " +
+                                         std::to_string(impl->umfpack.umfpackFactorizeReturncode()) + ")");
+        }
+#else
+        if (impl->luBackend == LUBackend::Umfpack) impl->luBackend = LUBackend::EigenSparseLU;
+#endif
+        if (impl->luBackend == LUBackend::EigenSparseLU) {
+            impl->lu.compute(A);
+            if (impl->lu.info() != Eigen::Success)
+                throw LinearAlgebraError("LU factorization failed: the matrix is singular (" + impl->lu.lastErrorMessage() + ")");
+        }
     } else {
         impl->backend = backend == CholeskyBackend::Automatic ? chooseCholeskyBackend(A.rows()) : backend;
 #ifdef DEC_HAVE_CHOLMOD
@@ -150,12 +223,16 @@ template <class T> bool SparseFactor<T>::empty() const { return !impl_; }
 template <class T> long SparseFactor<T>::size() const { return impl_ ? impl_->n : 0; }
 template <class T> typename SparseFactor<T>::Kind SparseFactor<T>::kind() const { return impl_ ? impl_->kind : Kind::Cholesky; }
 template <class T> CholeskyBackend SparseFactor<T>::backend() const { return impl_ ? impl_->backend : CholeskyBackend::EigenLDLT; }
+template <class T> LUBackend SparseFactor<T>::luBackend() const { return impl_ ? impl_->luBackend : LUBackend::EigenSparseLU; }
 template <class T> long SparseFactor<T>::factorizationCount() { return factorizationCounter<T>().load(); }
 template <class T> long SparseFactor<T>::solveCount() { return solveCounter<T>().load(); }
 
 template <class T> std::size_t SparseFactor<T>::factorBytes() const
 {
     if (!impl_) return 0;
+#ifdef DEC_HAVE_UMFPACK
+    if (impl_->kind == Kind::LU && impl_->luBackend == LUBackend::Umfpack) return impl_->umfpack.bytes();
+#endif
     if (impl_->kind == Kind::LU) {
         // Eigen's SparseLU keeps L in supernodal blocks and U as a sparse matrix.
         return static_cast<std::size_t>(impl_->lu.nnzL() + impl_->lu.nnzU()) * (sizeof(T) + sizeof(int));
@@ -181,7 +258,11 @@ DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
     ++solveCounter<T>();
     DenseMatrix<T> x;
     if (impl_->kind == Kind::LU) {
-        x = impl_->lu.solve(b);
+#ifdef DEC_HAVE_UMFPACK
+        if (impl_->luBackend == LUBackend::Umfpack) x = impl_->umfpack.solve(b);
+        else
+#endif
+            x = impl_->lu.solve(b);
     } else {
 #ifdef DEC_HAVE_CHOLMOD
         if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmod.solve(b);

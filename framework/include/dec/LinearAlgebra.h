@@ -1,7 +1,8 @@
 #pragma once
 // Sparse and dense linear algebra over Eigen, for T = double and T = std::complex<double>,
 // under the names the exercises use. Sparse Cholesky runs on CHOLMOD when the build found it
-// (and the system is large enough for it to pay off), on Eigen's SimplicialLDLT otherwise.
+// (and the system is large enough for it to pay off), on Eigen's SimplicialLDLT otherwise; sparse
+// LU likewise on UMFPACK or on Eigen's SparseLU.
 
 #include <dec/Types.h>
 
@@ -37,6 +38,13 @@ bool cholmodAvailable();
 CholeskyBackend chooseCholeskyBackend(long n);
 std::string backendName(CholeskyBackend backend);
 
+enum class LUBackend { Automatic, EigenSparseLU, Umfpack };
+
+// The same for sparse LU (partial pivoting in both): Eigen's SparseLU (COLAMD) or UMFPACK.
+bool umfpackAvailable();
+LUBackend chooseLUBackend(long n);
+std::string backendName(LUBackend backend);
+
 // x = A⁻¹ b for a general square A (sparse LU); the notes' generic solve.
 template <class T> DenseMatrix<T> solve(const SparseMatrix<T>& A, const RightHandSide<T>& b);
 // x = A⁻¹ b for symmetric (Hermitian) positive definite A: sparse Cholesky.
@@ -58,10 +66,13 @@ public:
     // Factor A: Cholesky (A symmetric/Hermitian positive definite) or LU (any square A).
     void build(const SparseMatrix<T>& A, Kind kind = Kind::Cholesky,
                CholeskyBackend backend = CholeskyBackend::Automatic);
+    // Factor any square A by LU on the given backend; build(A, Kind::LU) is buildLU(A, Automatic).
+    void buildLU(const SparseMatrix<T>& A, LUBackend backend = LUBackend::Automatic);
     bool empty() const;
     long size() const;
     Kind kind() const;
     CholeskyBackend backend() const;  // the Cholesky backend in use (EigenLDLT for LU)
+    LUBackend luBackend() const;      // the LU backend in use (EigenSparseLU for Cholesky)
 
     DenseMatrix<T> solve(const RightHandSide<T>& b) const;
 
@@ -75,6 +86,8 @@ public:
     static long solveCount();
 
 private:
+    // Both build()s: counts the factorization, then factors on the chosen backend.
+    void compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
