@@ -11,6 +11,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <complex>
+#include <optional>
 #include <string>
 
 namespace dec {
@@ -55,25 +57,19 @@ bool umfpackAvailable()
 #endif
 }
 
-// Unknowns from which UMFPACK beats Eigen's SparseLU (COLAMD) on the Hodge decomposition's 2-form
-// system d1 star1⁻¹ d1ᵀ; measured with `bench_lu` (bench/README.md).
-constexpr long kUmfpackFromUnknowns = 0;
-
-LUBackend chooseLUBackend(long n)
-{
-    return umfpackAvailable() && n >= kUmfpackFromUnknowns ? LUBackend::Umfpack : LUBackend::EigenSparseLU;
-}
+// UMFPACK beat Eigen's SparseLU (COLAMD) at every size measured with `bench_lu` on the Hodge
+// decomposition's 2-form system d1 star1⁻¹ d1ᵀ, from 320 to 1M unknowns (bench/README.md).
+LUBackend chooseLUBackend(long) { return umfpackAvailable() ? LUBackend::Umfpack : LUBackend::EigenSparseLU; }
 
 std::string backendName(LUBackend backend)
 {
     switch (backend) {
     case LUBackend::EigenSparseLU: return "eigen-sparselu";
     case LUBackend::Umfpack: return "umfpack";
+    case LUBackend::CholeskyOfPositiveDefinite: return "cholesky (positive definite)";
     case LUBackend::Automatic: break;
     }
-    if (!umfpackAvailable()) return "eigen-sparselu";
-    if (kUmfpackFromUnknowns <= 0) return "umfpack";
-    return "automatic (eigen-sparselu below " + std::to_string(kUmfpackFromUnknowns) + " unknowns, umfpack from there)";
+    return "automatic (cholesky when positive definite, else " + backendName(chooseLUBackend(0)) + ")";
 }
 
 namespace {
@@ -111,6 +107,16 @@ void requireRows(long matrixRows, long rhsRows, const char* what)
                                  " rows, the matrix " + std::to_string(matrixRows));
 }
 
+// Hermitian with a real positive diagonal: the matrices a Cholesky attempt can succeed on.
+template <class T> bool hermitianWithPositiveDiagonal(const SparseMatrix<T>& A)
+{
+    const DenseVector<T> d = A.diagonal();
+    for (Eigen::Index i = 0; i < d.size(); ++i)
+        if (!(std::real(d[i]) > 0.0) || std::imag(d[i]) != 0.0) return false;
+    const SparseMatrix<T> adjoint = A.adjoint();
+    return (A - adjoint).norm() == 0.0;
+}
+
 template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
 {
     if (!x.allFinite()) throw LinearAlgebraError(std::string(what) + ": the solution is not finite (singular matrix?)");
@@ -138,7 +144,7 @@ struct SparseFactor<T>::Impl {
             return values * sizeof(T) + indices * sizeof(int) + 2 * L->n * sizeof(int);
         }
     };
-    Cholmod cholmod;
+    std::optional<Cholmod> cholmod;  // constructed when used
 #endif
 #ifdef DEC_HAVE_UMFPACK
     // Eigen's UMFPACK wrapper, opened up to read the size of the factor. It keeps pointers to the
@@ -153,6 +159,27 @@ struct SparseFactor<T>::Impl {
     SparseMatrix<T> umfpackMatrix;
     Umfpack umfpack;
 #endif
+
+    // Cholesky on the automatic backend, kept only when every pivot is positive (A is then positive
+    // definite: no pivoting needed). Returns false, with nothing kept, otherwise.
+    bool factorPositiveDefinite(const SparseMatrix<T>& A)
+    {
+        backend = chooseCholeskyBackend(A.rows());
+#ifdef DEC_HAVE_CHOLMOD
+        if (backend == CholeskyBackend::Cholmod) {
+            cholmod.emplace().compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
+            if (cholmod->info() == Eigen::Success) return true;
+            cholmod.reset();
+            return false;
+        }
+#endif
+        backend = CholeskyBackend::EigenLDLT;
+        ldlt.compute(A);  // LDLᵀ without pivoting: D > 0 throughout exactly when A is positive definite
+        if (ldlt.info() == Eigen::Success && (ldlt.vectorD().real().array() > 0.0).all() &&
+            (ldlt.vectorD().imag().array() == 0.0).all())
+            return true;
+        return false;  // the failed factor (under the CHOLMOD threshold, so small) is freed with the rest
+    }
 };
 
 template <class T> SparseFactor<T>::SparseFactor() = default;
@@ -180,8 +207,13 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
     impl->n = A.rows();
     ++factorizationCounter<T>();
     ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
-    if (kind == Kind::LU) {
-        impl->luBackend = luBackend == LUBackend::Automatic ? chooseLUBackend(A.rows()) : luBackend;
+    if (kind == Kind::LU && (luBackend == LUBackend::Automatic || luBackend == LUBackend::CholeskyOfPositiveDefinite) &&
+        hermitianWithPositiveDiagonal(A) && impl->factorPositiveDefinite(A)) {
+        impl->luBackend = LUBackend::CholeskyOfPositiveDefinite;
+    } else if (kind == Kind::LU) {
+        impl->backend = CholeskyBackend::EigenLDLT;
+        impl->luBackend = luBackend == LUBackend::Umfpack || luBackend == LUBackend::EigenSparseLU ? luBackend
+                                                                                                   : chooseLUBackend(A.rows());
 #ifdef DEC_HAVE_UMFPACK
         if (impl->luBackend == LUBackend::Umfpack) {
             impl->umfpackMatrix = A;
@@ -203,8 +235,8 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
         impl->backend = backend == CholeskyBackend::Automatic ? chooseCholeskyBackend(A.rows()) : backend;
 #ifdef DEC_HAVE_CHOLMOD
         if (impl->backend == CholeskyBackend::Cholmod) {
-            impl->cholmod.compute(A);
-            if (impl->cholmod.info() != Eigen::Success)
+            impl->cholmod.emplace().compute(A);
+            if (impl->cholmod->info() != Eigen::Success)
                 throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
         }
 #else
@@ -233,12 +265,12 @@ template <class T> std::size_t SparseFactor<T>::factorBytes() const
 #ifdef DEC_HAVE_UMFPACK
     if (impl_->kind == Kind::LU && impl_->luBackend == LUBackend::Umfpack) return impl_->umfpack.bytes();
 #endif
-    if (impl_->kind == Kind::LU) {
+    if (impl_->kind == Kind::LU && impl_->luBackend == LUBackend::EigenSparseLU) {
         // Eigen's SparseLU keeps L in supernodal blocks and U as a sparse matrix.
         return static_cast<std::size_t>(impl_->lu.nnzL() + impl_->lu.nnzU()) * (sizeof(T) + sizeof(int));
     }
 #ifdef DEC_HAVE_CHOLMOD
-    if (impl_->backend == CholeskyBackend::Cholmod) return impl_->cholmod.bytes();
+    if (impl_->backend == CholeskyBackend::Cholmod) return impl_->cholmod->bytes();
 #endif
     const auto& L = impl_->ldlt.matrixL().nestedExpression();
     return static_cast<std::size_t>(L.nonZeros()) * (sizeof(T) + sizeof(int)) +
@@ -257,7 +289,7 @@ DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
     requireRows(impl_->n, b.rows(), "backsolve");
     ++solveCounter<T>();
     DenseMatrix<T> x;
-    if (impl_->kind == Kind::LU) {
+    if (impl_->kind == Kind::LU && impl_->luBackend != LUBackend::CholeskyOfPositiveDefinite) {
 #ifdef DEC_HAVE_UMFPACK
         if (impl_->luBackend == LUBackend::Umfpack) x = impl_->umfpack.solve(b);
         else
@@ -265,7 +297,7 @@ DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
             x = impl_->lu.solve(b);
     } else {
 #ifdef DEC_HAVE_CHOLMOD
-        if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmod.solve(b);
+        if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmod->solve(b);
         else
 #endif
             x = impl_->ldlt.solve(b);

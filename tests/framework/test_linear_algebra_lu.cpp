@@ -34,6 +34,21 @@ template <class T> SparseMatrix<T> indefiniteMatrix(int n, T offDiagonal)
     return fromTriplets<T>(n, n, t);
 }
 
+// The n×n path-graph matrix with `diagonal` on the diagonal and `offDiagonal` beside it: positive
+// definite for diagonal > 2|offDiagonal|, indefinite (with a positive diagonal) for diagonal < 2|offDiagonal|.
+template <class T> SparseMatrix<T> pathMatrix(int n, double diagonal, T offDiagonal)
+{
+    std::vector<Triplet<T>> t;
+    for (int i = 0; i < n; ++i) {
+        t.emplace_back(i, i, T(diagonal));
+        if (i + 1 < n) {
+            t.emplace_back(i, i + 1, offDiagonal);
+            t.emplace_back(i + 1, i, Eigen::numext::conj(offDiagonal));
+        }
+    }
+    return fromTriplets<T>(n, n, t);
+}
+
 template <class T> DenseMatrix<T> knownSolution(int n)
 {
     DenseMatrix<T> x(n, 1);
@@ -80,7 +95,7 @@ TEST_CASE("an LU factor does not depend on the matrix it was built from", "[lina
         SparseMatrix<double> changing = A;
         SparseFactor<double> factor;
         factor.buildLU(changing, backend);
-        changing *= 3.0;  // a backend that kept pointers into the matrix would now refine against 3A
+        changing *= 1.5;  // a backend that kept pointers into the matrix would now refine towards (1.5 A)⁻¹ b
         CHECK((factor.solve(b) - x).norm() <= 1e-12 * x.norm());
     }
 }
@@ -116,11 +131,54 @@ TEST_CASE("every LU build counts one LU factorization and no Cholesky, whatever 
     CHECK((A * x - b).norm() <= 1e-12 * b.norm());
 }
 
+TEST_CASE("automatic LU factors a Hermitian positive definite matrix by Cholesky, counted as an LU", "[linalg][lu][factor]")
+{
+    using Kind = SparseFactor<Complex>::Kind;
+    for (int n : {300, 80000}) {  // below and above the CHOLMOD threshold
+        const SparseMatrix<Complex> A = pathMatrix<Complex>(n, 4.0, Complex(1.0, -1.2));
+        const DenseMatrix<Complex> x = knownSolution<Complex>(n), b = A * x;
+        const long lu = SparseFactor<Complex>::factorizationCount(Kind::LU);
+        const long cholesky = SparseFactor<Complex>::factorizationCount(Kind::Cholesky);
+        SparseFactor<Complex> factor;
+        factor.build(A, Kind::LU);
+        CHECK(factor.kind() == Kind::LU);
+        CHECK(factor.luBackend() == LUBackend::CholeskyOfPositiveDefinite);
+        CHECK(factor.backend() == chooseCholeskyBackend(n));
+        CHECK(SparseFactor<Complex>::factorizationCount(Kind::LU) - lu == 1);
+        CHECK(SparseFactor<Complex>::factorizationCount(Kind::Cholesky) == cholesky);
+        CHECK((factor.solve(b) - x).norm() <= 1e-12 * x.norm());
+    }
+}
+
+TEST_CASE("automatic LU pivots on a symmetric indefinite matrix whose diagonal is positive", "[linalg][lu]")
+{
+    for (int n : {300, 80000}) {  // the Cholesky attempt fails on Eigen's LDLT and on CHOLMOD
+        const SparseMatrix<double> A = pathMatrix<double>(n, 1.0, 0.9);  // eigenvalues 1 + 1.8 cos(kπ/(n+1))
+        const DenseMatrix<double> x = knownSolution<double>(n), b = A * x;
+        SparseFactor<double> factor;
+        factor.build(A, SparseFactor<double>::Kind::LU);
+        CHECK(factor.luBackend() == chooseLUBackend(n));
+        CHECK((factor.solve(b) - x).norm() <= 1e-10 * x.norm());
+    }
+}
+
+TEST_CASE("automatic LU does not take a nearly symmetric matrix for a symmetric one", "[linalg][lu]")
+{
+    const int n = 100;
+    SparseMatrix<double> A = pathMatrix<double>(n, 4.0, 1.0);
+    A.coeffRef(40, 41) += 1e-9;  // Cholesky reads one triangle only and would solve another system
+    const DenseMatrix<double> x = knownSolution<double>(n), b = A * x;
+    SparseFactor<double> factor;
+    factor.build(A, SparseFactor<double>::Kind::LU);
+    CHECK(factor.luBackend() == chooseLUBackend(n));
+    CHECK((factor.solve(b) - x).norm() <= 1e-13 * x.norm());
+}
+
 TEST_CASE("the automatic LU backend is one the build has", "[linalg][lu]")
 {
     for (long n : {10L, 1000L, 100000L, 10000000L}) {
         const LUBackend chosen = chooseLUBackend(n);
-        CHECK(chosen != LUBackend::Automatic);
+        CHECK((chosen == LUBackend::EigenSparseLU || chosen == LUBackend::Umfpack));
         if (!umfpackAvailable()) CHECK(chosen == LUBackend::EigenSparseLU);
     }
     SparseFactor<double> factor;

@@ -38,9 +38,13 @@ bool cholmodAvailable();
 CholeskyBackend chooseCholeskyBackend(long n);
 std::string backendName(CholeskyBackend backend);
 
-enum class LUBackend { Automatic, EigenSparseLU, Umfpack };
+// Sparse LU (partial pivoting): Eigen's SparseLU (COLAMD) or UMFPACK. Automatic first tries a
+// Cholesky factorization when A is Hermitian with a positive diagonal, and keeps it only when every
+// pivot comes out positive (A is then positive definite and needs no pivoting; the factor reports
+// CholeskyOfPositiveDefinite); otherwise, and on request, LU on chooseLUBackend(n).
+enum class LUBackend { Automatic, EigenSparseLU, Umfpack, CholeskyOfPositiveDefinite };
 
-// The same for sparse LU (partial pivoting in both): Eigen's SparseLU (COLAMD) or UMFPACK.
+// Which LU backend the build has, and which one an LU of n unknowns uses when A is not positive definite.
 bool umfpackAvailable();
 LUBackend chooseLUBackend(long n);
 std::string backendName(LUBackend backend);
@@ -66,13 +70,14 @@ public:
     // Factor A: Cholesky (A symmetric/Hermitian positive definite) or LU (any square A).
     void build(const SparseMatrix<T>& A, Kind kind = Kind::Cholesky,
                CholeskyBackend backend = CholeskyBackend::Automatic);
-    // Factor any square A by LU on the given backend; build(A, Kind::LU) is buildLU(A, Automatic).
+    // Factor any square A as an LU (counted as one) on the given backend; build(A, Kind::LU) is
+    // buildLU(A, Automatic); asking for CholeskyOfPositiveDefinite is asking for Automatic.
     void buildLU(const SparseMatrix<T>& A, LUBackend backend = LUBackend::Automatic);
     bool empty() const;
     long size() const;
     Kind kind() const;
-    CholeskyBackend backend() const;  // the Cholesky backend in use (EigenLDLT for LU)
-    LUBackend luBackend() const;      // the LU backend in use (EigenSparseLU for Cholesky)
+    CholeskyBackend backend() const;  // the Cholesky backend in use (EigenLDLT for an LU that pivots)
+    LUBackend luBackend() const;      // the LU backend in use (EigenSparseLU for Kind::Cholesky)
 
     DenseMatrix<T> solve(const RightHandSide<T>& b) const;
 
