@@ -3,7 +3,8 @@
 // icosphere sizes: Eigen's SparseLU with COLAMD and with AMD on AᵀA + A, UMFPACK when the build
 // has it, and the backend SparseFactor's LU picks by itself; medians of CPU time, and the relative
 // residual of each solution. It placed chooseLUBackend's threshold (bench/README.md).
-//   bench_lu [--reps N] [frequency ...]     (default frequencies: 22 45 71 141 224)
+//   bench_lu [--reps N] [--all] [frequency ...]   (default frequencies: 22 45 71 141 224; SparseLU from
+//   400k unknowns only with --all)
 
 #include "BenchSupport.h"
 
@@ -61,10 +62,12 @@ template <class Solver> void time(const char* name, const SparseMatrix<double>& 
 int main(int argc, char** argv)
 {
     int reps = 3;
+    bool all = false;  // SparseLU also on the largest systems
     std::vector<int> frequencies;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
+        else if (arg == "--all") all = true;
         else frequencies.push_back(std::atoi(argv[i]));
     }
     if (frequencies.empty()) frequencies = {22, 45, 71, 141, 224};
@@ -77,7 +80,8 @@ int main(int argc, char** argv)
         std::fflush(stdout);
         const int r = B.rows() > 400000 ? 1 : reps;
         double colamd = 0, amd = 0, umfpack = 0, automatic = 0;
-        time<Eigen::SparseLU<SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>("sparselu-colamd", B, b, r, colamd);
+        if (B.rows() < 400000 || all)  // about 53 s at 1M unknowns
+            time<Eigen::SparseLU<SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>("sparselu-colamd", B, b, r, colamd);
         if (B.rows() < 20000) time<Eigen::SparseLU<SparseMatrix<double>, Eigen::AMDOrdering<int>>>("sparselu-amd", B, b, r, amd);
 #ifdef DEC_HAVE_UMFPACK
         time<Eigen::UmfPackLU<SparseMatrix<double>>>("umfpack", B, b, r, umfpack);

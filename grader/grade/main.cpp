@@ -259,7 +259,9 @@ int main(int argc, char** argv)
         signal(SIGTERM, onSignal);
         signal(SIGPIPE, SIG_IGN);
 
-        RunInfo info{mode, options.seed, DEC_BUILD_TYPE, dec::backendName(dec::CholeskyBackend::Automatic), sandboxCapabilities()};
+        const std::string solver = "cholesky " + dec::backendName(dec::CholeskyBackend::Automatic) + ", lu " +
+                                   dec::backendName(dec::LUBackend::Automatic);
+        RunInfo info{mode, options.seed, DEC_BUILD_TYPE, solver, sandboxCapabilities()};
         if (grading) {
             const GraderKit kit = GraderKit::load(args.value("--kit", binDir + "/grader-kit.json"));
             const int jobs = static_cast<int>(args.integer("--jobs", 1));
