@@ -21,7 +21,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <climits>
+#include <cstring>
 #include <fstream>
 #include <cstdlib>
 #include <iostream>
@@ -35,6 +37,19 @@
 #endif
 
 namespace {
+
+// mkdir -p: empty on success, else why not.
+std::string makeDirectories(const std::string& path)
+{
+    for (std::size_t slash = path.find('/', 1);; slash = path.find('/', slash + 1)) {
+        const std::string prefix = path.substr(0, slash);
+        if (!prefix.empty() && mkdir(prefix.c_str(), 0711) != 0 && errno != EEXIST) return strerror(errno);
+        if (slash == std::string::npos) break;
+    }
+    struct stat s {};
+    if (stat(path.c_str(), &s) != 0 || !S_ISDIR(s.st_mode)) return "not a directory";
+    return {};
+}
 
 using namespace dec::grader;
 
@@ -251,6 +266,8 @@ int main(int argc, char** argv)
             if (!mkdtemp(pattern)) throw std::runtime_error("cannot create a scratch folder in /tmp");
             work = pattern;
             ownWork = !options.keepWork;
+        } else if (const std::string problem = makeDirectories(work); !problem.empty()) {
+            throw dec::cli::UsageError("--work " + work + ": cannot create it: " + problem);
         }
         chmod(work.c_str(), 0711);  // runners (possibly as nobody) must reach their folders inside
         options.workDir = work;

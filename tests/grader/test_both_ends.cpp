@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -68,4 +70,20 @@ TEST_CASE("the convergence checks hand their error table to the summary and to g
     const GradeRun two = runGrade(binary("grade"), "--reference --assignment ch06 --test poisson-convergence --test area-refinement --plot " + svg);
     CHECK(two.exitStatus == 2);
     CHECK(two.output.find("2 of the selected tests measured a convergence table") != std::string::npos);
+}
+
+TEST_CASE("--work creates the scratch folder it is given, or says why it cannot", "[grader][work]")
+{
+    const std::string parent = temporaryPath("work");
+    const std::string nested = parent + "/one/two";
+    const GradeRun run = runGrade(binary("grade"), "--reference --assignment ch05-normals --test equal-unit --keep-work --work " + nested);
+    INFO(run.output);
+    CHECK(run.exitStatus == 0);
+    struct stat info {};
+    CHECK((stat(nested.c_str(), &info) == 0 && S_ISDIR(info.st_mode)));
+    std::system(("rm -rf " + parent).c_str());
+
+    const GradeRun refused = runGrade(binary("grade"), "--reference --assignment ch05-normals --work /proc/self/no/such");
+    CHECK(refused.exitStatus == 2);
+    CHECK(refused.output.find("--work /proc/self/no/such: cannot create it") != std::string::npos);
 }
