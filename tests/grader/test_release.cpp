@@ -96,6 +96,8 @@ TEST_CASE("a student release has no solutions, only visible tests, and builds an
     REQUIRE(made.exitStatus == 0);
     CHECK_FALSE(exists(release + "/solutions"));
     CHECK_FALSE(exists(release + "/tests/reference"));
+    CHECK_FALSE(exists(release + "/mutants"));  // the patches carry lines of the solutions
+    CHECK_FALSE(exists(release + "/scripts/mutation-test"));
     CHECK_FALSE(exists(release + "/scripts/make-gradescope-zip"));
     CHECK_FALSE(exists(release + "/grader/gradescope"));
     CHECK(exists(release + "/CMakeLists.txt"));
