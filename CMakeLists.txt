@@ -16,7 +16,7 @@ add_compile_options(-Wall -Wextra)
 
 option(DEC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DEC_BUILD_VIEWER "Build the OpenGL viewer" ON)
-option(DEC_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when it is installed" ON)
+option(DEC_USE_CHOLMOD "Use SuiteSparse (CHOLMOD for sparse Cholesky, UMFPACK for sparse LU) when it is installed" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
