@@ -72,7 +72,7 @@ TEST_CASE("the convergence checks hand their error table to the summary and to g
     CHECK(two.output.find("2 of the selected tests measured a convergence table") != std::string::npos);
 }
 
-TEST_CASE("--work creates the scratch folder it is given, or says why it cannot", "[grader][work]")
+TEST_CASE("the folder given with --work is created, or grade says why it cannot be", "[grader][work]")
 {
     const std::string parent = temporaryPath("work");
     const std::string nested = parent + "/one/two";
