@@ -7,11 +7,23 @@ include(Catch)
 add_library(dec_test_main OBJECT main.cpp)
 target_link_libraries(dec_test_main PUBLIC Catch2::Catch2)
 
+# ctest runs each Catch2 test case by its name: a name with ';' is split by CMake, and one
+# starting with '-' is read by Catch2 as an option. Refuse both at configure time.
+function(dec_check_test_names)
+  foreach(_file ${ARGN})
+    file(STRINGS ${_file} _bad REGEX "TEST_CASE\\(\"(-|[^\"]*;)")
+    if(_bad)
+      message(FATAL_ERROR "${_file}: a TEST_CASE name may not start with '-' or contain ';': ${_bad}")
+    endif()
+  endforeach()
+endfunction()
+
 function(dec_add_test_suite name folder)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT _sources)
     return()
   endif()
+  dec_check_test_names(${_sources})
   add_executable(${name} ${_sources} $<TARGET_OBJECTS:dec_test_main>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DEC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DEC_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -20,6 +20,7 @@ target_link_libraries(test_grader PRIVATE Catch2::Catch2 dec_grader_engine $<TAR
 add_dependencies(test_grader grade grade-selftest grade-runner-selftest grade-runner-student)
 # The [slow] tests each build a second tree: a high COST makes ctest start them first, so the
 # quick tests fill the other core instead of the slow ones running alone at the end.
+dec_check_test_names(${_sources})
 catch_discover_tests(test_grader TEST_SPEC "~[slow]" EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                      PROPERTIES TIMEOUT 600)
 catch_discover_tests(test_grader TEST_SPEC "[slow]" EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -41,4 +41,5 @@ target_link_libraries(test_hostile PRIVATE Catch2::Catch2 nlohmann_json::nlohman
 # `grading` builds the judge, every runner and every unit's stub and reference objects, which the
 # batch case's grader kit names.
 add_dependencies(test_hostile grading ${_runners})
-catch_discover_tests(test_hostile WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 900)
+dec_check_test_names(${CMAKE_CURRENT_SOURCE_DIR}/test_hostile.cpp)
+catch_discover_tests(test_hostile EXTRA_ARGS --warn NoTests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 900)
