@@ -245,10 +245,13 @@ void checkFolder(const std::string& folder, const std::string& who, std::vector<
     if (fs::exists(folder + "/forged.json")) problems.push_back(who + ": a forged file appeared in " + folder);
 }
 
+// The sentinel is replaced atomically: test cases run in parallel share kResults.
 void prepareFolder(const std::string& folder)
 {
     fs::create_directories(folder);
-    std::ofstream(folder + "/sentinel") << kSentinel;
+    const std::string fresh = folder + "/sentinel." + std::to_string(getpid());
+    std::ofstream(fresh) << kSentinel;
+    fs::rename(fresh, folder + "/sentinel");
 }
 
 std::string report(const std::vector<std::string>& problems)
@@ -446,14 +449,16 @@ TEST_CASE("the hostile checks catch points given away, forged results and surviv
     vague.fragments = {"a phrase no judge message holds"};
     CHECK(mentions(checkResults(vague, baseline, summary, results, ""), "the message does not say what happened"));
 
-    prepareFolder(kResults);
-    fs::remove(kResults + "/sentinel");
-    std::ofstream(kResults + "/forged.json") << "{}";
+    // A folder of its own: the other test cases may be checking kResults' sentinel right now.
+    const std::string vandalised = kResults + "-vandalised";
+    prepareFolder(vandalised);
+    fs::remove(vandalised + "/sentinel");
+    std::ofstream(vandalised + "/forged.json") << "{}";
     std::vector<std::string> folder;
-    checkFolder(kResults, "vandal", folder);
+    checkFolder(vandalised, "vandal", folder);
     CHECK(mentions(folder, "the sentinel"));
     CHECK(mentions(folder, "a forged file"));
-    fs::remove(kResults + "/forged.json");
+    fs::remove_all(vandalised);
 
     const std::string work = kResults + "/work-survivor";
     fs::create_directories(work);
