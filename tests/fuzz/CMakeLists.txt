@@ -25,7 +25,7 @@ if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 
   # Only what reading a file needs; tinyobjloader from its header, so it is instrumented too.
   add_library(dec_loader_instrumented STATIC
-    ${DEC_ROOT}/framework/src/MeshIO.cpp ${DEC_ROOT}/framework/src/MeshBuilder.cpp ${DEC_ROOT}/framework/src/Mesh.cpp
+    ${DEC_ROOT}/framework/src/MeshIO.cpp ${DEC_ROOT}/framework/src/MeshBuilder.cpp ${DEC_ROOT}/framework/src/Mesh.cpp ${DEC_ROOT}/framework/src/LaplacianPattern.cpp
     TinyObjLoader.cpp)
   target_include_directories(dec_loader_instrumented PUBLIC ${DEC_ROOT}/framework/include)
   target_compile_definitions(dec_loader_instrumented PUBLIC TINYOBJLOADER_USE_DOUBLE)
