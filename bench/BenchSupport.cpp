@@ -57,6 +57,17 @@ int diskRings(const std::string& size)
     throw std::invalid_argument("unknown size " + size + " (expected 10k, 100k or 1M)");
 }
 
+std::vector<std::array<int, 3>> triangleList(const Mesh& mesh)
+{
+    std::vector<std::array<int, 3>> triangles;
+    triangles.reserve(static_cast<std::size_t>(mesh.nFaces()));
+    for (Face f : mesh.faces()) {
+        const HalfEdge h = f.halfedge();
+        triangles.push_back({h.vertex().index(), h.next().vertex().index(), h.next().next().vertex().index()});
+    }
+    return triangles;
+}
+
 int repetitionsFor(const Options& options, double expectedMs)
 {
     if (options.reps > 0) return options.reps;
@@ -136,6 +147,19 @@ Timing measure(const std::function<void()>& step, int warmup, int reps, const st
     t.maxMs = *std::max_element(cpu.begin(), cpu.end());
     t.wallMedianMs = median(wall);
     return t;
+}
+
+std::vector<Timing> measureInterleaved(const std::vector<std::function<void()>>& steps, int warmup, int reps,
+                                       const std::function<void()>& prepare)
+{
+    for (int round = 0; round < warmup; ++round)
+        for (const auto& step : steps) measure(step, 0, 1, prepare);
+    std::vector<std::vector<Timing>> runs(steps.size());
+    for (int round = 0; round < reps; ++round)
+        for (std::size_t s = 0; s < steps.size(); ++s) runs[s].push_back(measure(steps[s], 0, 1, prepare));
+    std::vector<Timing> result;
+    for (const auto& r : runs) result.push_back(summarize(r));
+    return result;
 }
 
 Timing summarize(const std::vector<Timing>& runs)

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ int icosphereFrequency(const std::string& size);
 // Rings of the generated disk / curved patch of about that many faces (F = 6 rings²).
 int diskRings(const std::string& size);
 
+// The vertex indices of every real face, in the order of its halfedges from f.halfedge().
+std::vector<std::array<int, 3>> triangleList(const Mesh& mesh);
+
 // Repetitions for a step of about `expectedMs` per run: many for fast steps, 3 for slow ones, 1 from 20 s.
 int repetitionsFor(const Options& options, double expectedMs);
 
@@ -45,6 +49,12 @@ struct Timing {
 
 // Runs `prepare` (untimed) and then `step` (timed) warmup + reps times; medians over the reps.
 Timing measure(const std::function<void()>& step, int warmup, int reps, const std::function<void()>& prepare = {});
+
+// Runs the steps in turn, one run each per round (`prepare` before every run), warmup + reps
+// rounds: a drift in the machine's speed then reaches every step alike, which keeps ratios of
+// their medians honest on a shared machine. One Timing per step.
+std::vector<Timing> measureInterleaved(const std::vector<std::function<void()>>& steps, int warmup, int reps,
+                                       const std::function<void()>& prepare = {});
 
 // One Timing from single-run Timings (medians of their CPU and wall times, min, max).
 Timing summarize(const std::vector<Timing>& runs);

@@ -72,11 +72,7 @@ int main(int argc, char** argv)
         const long F = generated.nFaces();
         std::cerr << "halfedge construction, icosphere " << size << ": " << F << " faces\n";
         const std::vector<Vector3> positions = generated.position.raw();
-        std::vector<std::array<int, 3>> tris;
-        for (Face f : generated.faces()) {
-            const HalfEdge h = f.halfedge();
-            tris.push_back({h.vertex().index(), h.next().vertex().index(), h.next().next().vertex().index()});
-        }
+        const std::vector<std::array<int, 3>> tris = triangleList(generated);
 
         const Timing builder = measure([&] {
             Mesh m;

@@ -8,6 +8,7 @@
 #include <dec/LaplacianPattern.h>
 #include <dec/MeshGenerators.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 
@@ -17,20 +18,20 @@ using namespace dec::bench;
 namespace {
 
 // The floor: per face, the cotangents of its three angles, written to cot[3f + k] (the angle
-// opposite the face's k-th halfedge), read through the mesh's raw connectivity.
-void cotanFloor(const Mesh& mesh, std::vector<double>& cot)
+// opposite the face's k-th halfedge), reading the corners from a flat array of triangles: the
+// arithmetic and the unavoidable memory traffic, nothing else.
+void cotanFloor(const std::vector<std::array<int, 3>>& triangles, const std::vector<Vector3>& p, std::vector<double>& cot)
 {
-    const Vector3* p = mesh.position.raw().data();
-    for (int f = 0; f < mesh.nFaces(); ++f) {
-        const int h0 = mesh.faceHalfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
-        const Vector3& a = p[mesh.tail(h0)];
-        const Vector3& b = p[mesh.tail(h1)];
-        const Vector3& c = p[mesh.tail(h2)];
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+        const auto [ia, ib, ic] = triangles[f];
+        const Vector3& a = p[static_cast<std::size_t>(ia)];
+        const Vector3& b = p[static_cast<std::size_t>(ib)];
+        const Vector3& c = p[static_cast<std::size_t>(ic)];
         const Vector3 ab = b - a, bc = c - b, ca = a - c;
         const double twiceArea = ab.cross(bc).norm();
-        cot[3 * static_cast<std::size_t>(f)] = -ca.dot(bc) / twiceArea;       // at c, opposite a→b
-        cot[3 * static_cast<std::size_t>(f) + 1] = -ab.dot(ca) / twiceArea;   // at a, opposite b→c
-        cot[3 * static_cast<std::size_t>(f) + 2] = -bc.dot(ab) / twiceArea;   // at b, opposite c→a
+        cot[3 * f] = -ca.dot(bc) / twiceArea;      // at c, opposite a→b
+        cot[3 * f + 1] = -ab.dot(ca) / twiceArea;  // at a, opposite b→c
+        cot[3 * f + 2] = -bc.dot(ab) / twiceArea;  // at b, opposite c→a
     }
 }
 
@@ -67,19 +68,35 @@ int main(int argc, char** argv)
         const long F = mesh.nFaces();
         std::cerr << "chapter 6, icosphere " << size << ": " << F << " faces\n";
 
+        // Mean curvature flow steps move the positions and refill L (and M + hL) in place. The
+        // floor, a fresh build and the refill all run on freshly moved positions, in turns, so
+        // that their ratios compare like with like.
+        const std::vector<Vector3> original = mesh.position.raw();
+        int moves = 0;
+        const auto movePositions = [&] {
+            const double s = 1.0 + 1e-3 * (++moves % 7);
+            for (int v = 0; v < mesh.nVertices(); ++v)
+                mesh.position[static_cast<std::size_t>(v)] = s * original[static_cast<std::size_t>(v)];
+        };
+        const std::vector<std::array<int, 3>> triangles = triangleList(mesh);
         std::vector<double> cot(3 * static_cast<std::size_t>(F));
-        const Timing floor = measure([&] { cotanFloor(mesh, cot); keep(cot[5]); }, options.warmup,
-                                     repetitionsFor(options, 5e-6 * F));
-        report.result("cotan.floor", F, floor);
-
         SparseMatrix<double> L;
+        mesh.buildLaplacian(L);
+        const std::vector<Timing> timings = measureInterleaved(
+            {[&] { cotanFloor(triangles, mesh.position.raw(), cot); keep(cot[5]); },
+             [&] { SparseMatrix<double> fresh; mesh.buildLaplacian(fresh); keep(fresh.valuePtr()[7]); },
+             [&] { mesh.buildLaplacian(L); keep(L.valuePtr()[7]); }},
+            options.warmup, repetitionsFor(options, 5e-6 * F), movePositions);
+        const Timing& floor = timings[0];
+        const Timing& build = timings[1];
+        const Timing& refill = timings[2];
+        report.result("cotan.floor", F, floor);
+        report.result("laplacian.build", F, build);
+        report.result("laplacian.refill", F, refill);
+
         report.result("laplacian.triplets", F,
                       measure([&] { laplacianFromTriplets(mesh, L); keep(sum(L)); }, options.warmup,
                               repetitionsFor(options, 1e-3 * F)));
-
-        const Timing build = measure([&] { SparseMatrix<double> fresh; mesh.buildLaplacian(fresh); keep(fresh.valuePtr()[7]); },
-                                     options.warmup, repetitionsFor(options, 1e-5 * F));
-        report.result("laplacian.build", F, build);
 
         // The first call on a numbering builds the pattern: alternate two numberings to see it.
         const VertexData<int> identity = mesh.vertexIndex;
@@ -95,18 +112,6 @@ int main(int argc, char** argv)
                       measure([&] { LaplacianPattern p(mesh); keep(p.nonZeros()); }, options.warmup,
                               repetitionsFor(options, 3e-5 * F)));
 
-        // Mean curvature flow steps move the positions and refill L (and M + hL) in place.
-        const std::vector<Vector3> original = mesh.position.raw();
-        int moves = 0;
-        const auto movePositions = [&] {
-            const double s = 1.0 + 1e-3 * (++moves % 7);
-            for (int v = 0; v < mesh.nVertices(); ++v)
-                mesh.position[static_cast<std::size_t>(v)] = s * original[static_cast<std::size_t>(v)];
-        };
-        mesh.buildLaplacian(L);
-        const Timing refill = measure([&] { mesh.buildLaplacian(L); keep(L.valuePtr()[7]); }, options.warmup,
-                                      repetitionsFor(options, 1e-5 * F), movePositions);
-        report.result("laplacian.refill", F, refill);
         SparseMatrix<double> A;
         mesh.buildFlowOperator(A, 1e-3);
         report.result("flow_operator.refill", F,
