@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -20,14 +21,26 @@ Options parseOptions(int argc, char** argv)
             if (i + 1 >= argc) throw std::invalid_argument(key + " needs a value");
             return argv[++i];
         };
+        auto count = [&]() {
+            const std::string text = value();
+            std::size_t used = 0;
+            int n = -1;
+            try {
+                n = std::stoi(text, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != text.size() || n < 0) throw std::invalid_argument(key + " needs a whole number, not '" + text + "'");
+            return n;
+        };
         if (key == "--sizes") {
             o.sizes.clear();
             std::stringstream list(value());
             for (std::string s; std::getline(list, s, ',');) o.sizes.push_back(s);
         } else if (key == "--reps") {
-            o.reps = std::stoi(value());
+            o.reps = count();
         } else if (key == "--warmup") {
-            o.warmup = std::stoi(value());
+            o.warmup = count();
         } else if (key == "--malloc") {
             o.malloc = value();
         } else if (key == "--quick") {
@@ -39,6 +52,32 @@ Options parseOptions(int argc, char** argv)
     }
     for (const std::string& s : o.sizes) icosphereFrequency(s);  // validates the labels
     return o;
+}
+
+int runBenchmark(int argc, char** argv, int (*body)(const Options&))
+{
+    const std::string program = std::filesystem::path(argc > 0 ? argv[0] : "bench").filename().string();
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "-h" || a == "--help") {
+            std::cout << "usage: " << program << " [--sizes 10k,100k,1M] [--reps N] [--warmup N] [--malloc LABEL] [--quick]\n"
+                      << "Prints one JSON object per line (results and targets); scripts/bench runs it (bench/README.md).\n";
+            return 0;
+        }
+    }
+    Options options;
+    try {
+        options = parseOptions(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << program << ": " << e.what() << '\n';
+        return 2;
+    }
+    try {
+        return body(options);
+    } catch (const std::exception& e) {
+        std::cerr << program << ": " << e.what() << '\n';
+        return 1;
+    }
 }
 
 int icosphereFrequency(const std::string& size)

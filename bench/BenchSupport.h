@@ -21,7 +21,11 @@ struct Options {
     int warmup = 1;
     std::string malloc = "plain";  // how malloc was configured, copied into every record
 };
-Options parseOptions(int argc, char** argv);
+Options parseOptions(int argc, char** argv);  // throws std::invalid_argument naming what is wrong
+
+// A benchmark program's main: parses the options (--help prints them), runs `body`, and turns
+// any exception into one line "<program>: <what>" and exit status 2 (bad options) or 1.
+int runBenchmark(int argc, char** argv, int (*body)(const Options&));
 
 // Icosphere frequency and face count of a size label: 10k → 22 (9680 faces), 100k → 71
 // (100820), 1M → 224 (1003520). Throws std::invalid_argument on an unknown label.

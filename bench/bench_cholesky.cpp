@@ -65,14 +65,8 @@ int crossover(std::vector<int> frequencies)
 
 }  // namespace
 
-int main(int argc, char** argv)
+int run(const Options& options)
 {
-    if (argc >= 2 && std::string(argv[1]) == "--crossover") {
-        std::vector<int> frequencies;
-        for (int i = 2; i < argc; ++i) frequencies.push_back(std::atoi(argv[i]));
-        return cholmodAvailable() ? crossover(frequencies) : 1;
-    }
-    const Options options = parseOptions(argc, argv);
     Report report(options);
     struct Row {
         long faces;
@@ -145,4 +139,14 @@ int main(int argc, char** argv)
                       "one backsolve against the factorization, automatic backend (" + std::to_string(r.faces) + " faces)");
     }
     return 0;
+}
+
+int main(int argc, char** argv)
+{
+    if (argc >= 2 && std::string(argv[1]) == "--crossover") {
+        std::vector<int> frequencies;
+        for (int i = 2; i < argc; ++i) frequencies.push_back(std::atoi(argv[i]));
+        return cholmodAvailable() ? crossover(frequencies) : 1;
+    }
+    return runBenchmark(argc, argv, run);
 }

@@ -61,9 +61,8 @@ void buildWithMap(const std::vector<std::array<int, 3>>& tris, int nVertices, Ma
 
 }  // namespace
 
-int main(int argc, char** argv)
+int run(const Options& options)
 {
-    const Options options = parseOptions(argc, argv);
     Report report(options);
     double builderMs = 0, mapMs = 0, tinyMs = 0, connectivityMb = 0;
     long targetFaces = 0;
@@ -124,3 +123,5 @@ int main(int argc, char** argv)
     }
     return 0;
 }
+
+int main(int argc, char** argv) { return runBenchmark(argc, argv, run); }

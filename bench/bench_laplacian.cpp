@@ -56,9 +56,8 @@ double sum(const SparseMatrix<double>& A) { return A.sum(); }
 
 }  // namespace
 
-int main(int argc, char** argv)
+int run(const Options& options)
 {
-    const Options options = parseOptions(argc, argv);
     Report report(options);
     double floorMs = 0, buildMs = 0, refillMs = 0;
     long targetFaces = 0;
@@ -140,3 +139,5 @@ int main(int argc, char** argv)
     }
     return 0;
 }
+
+int main(int argc, char** argv) { return runBenchmark(argc, argv, run); }

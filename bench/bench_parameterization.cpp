@@ -2,6 +2,8 @@
 // its factorization (shifted, as smallestEig factors it), one backsolve, the inverse power
 // iteration (smallestEig) and the whole update(). smallestEig must factor once, and each of
 // its iterations (backsolve, mean removal, residual) should cost little more than the backsolve.
+// The iterations are timed inside each smallestEig call: its CPU time less the CPU time
+// SparseFactor spent factoring meanwhile (SparseFactor::factorizationCpuMs).
 
 #include "BenchSupport.h"
 
@@ -14,9 +16,8 @@
 using namespace dec;
 using namespace dec::bench;
 
-int main(int argc, char** argv)
+int run(const Options& options)
 {
-    const Options options = parseOptions(argc, argv);
     Report report(options);
     double iterationsTotalMs = 0, solveMs = 0, iterations = 0, factorizations = 0;
     long targetFaces = 0;
@@ -31,42 +32,42 @@ int main(int argc, char** argv)
         SparseMatrix<Complex> E;
         report.result("scp.build_energy", F, measure([&] { scp.buildEnergy(E); keep(E.nonZeros()); }, options.warmup,
                                                      repetitionsFor(options, 1e-3 * F)));
-        // smallestEig factors E + εI; the same shift here (ε is tiny against the diagonal).
-        const SparseMatrix<Complex> shifted = E + Complex(1e-12 * std::abs(E.coeff(0, 0))) * identity<Complex>(E.rows());
+        // smallestEig factors E + εI (without forming it); the same shift here (ε is tiny against the diagonal).
+        const double shift = 1e-12 * std::abs(E.coeff(0, 0));
         SparseFactor<Complex> factor;
-        factor.build(shifted);
+        factor.buildShifted(E, shift);
         const DenseMatrix<Complex> x = ConformalParameterization::startingVector(mesh.nVertices());
         const Timing solveTime = measure([&] { keep(std::abs(factor.solve(x)(1, 0))); }, 1, repetitionsFor(options, expected / 20));
+        report.result("scp.factor", F,
+                      measure([&] { SparseFactor<Complex> fresh; fresh.buildShifted(E, shift); keep(fresh.size()); }, warmup,
+                              repetitionsFor(options, expected)),
+                      {{"backend", backendName(factor.backend())}});
+        report.result("scp.backsolve", F, solveTime);
 
-        // Paired repetitions: forming E + εI and factoring it, as smallestEig does, then smallestEig itself;
-        // the iterations' cost is the median of the differences, so drifts in machine load cancel.
-        const int reps = repetitionsFor(options, 2.5 * expected);
-        std::vector<Timing> factorRuns, eigRuns;
-        std::vector<double> differences;
+        // smallestEig whole, and its iterations: everything it does besides factoring (forming
+        // nothing, the solves, the mean removal, the residuals), measured inside each call as its
+        // CPU time minus the CPU time SparseFactor spent factoring during it.
+        const int reps = repetitionsFor(options, 1.5 * expected);
+        std::vector<Timing> eigRuns;
+        std::vector<double> iterationRuns;
         const long solvesBefore = SparseFactor<Complex>::solveCount();
         const long factorizationsBefore = SparseFactor<Complex>::factorizationCount();
         for (int i = 0; i < reps + warmup; ++i) {
-            const Timing f = measure([&] {
-                SparseFactor<Complex> fresh;
-                fresh.build(E + Complex(1e-12 * std::abs(E.coeff(0, 0))) * identity<Complex>(E.rows()));
-                keep(fresh.size());
-            }, 0, 1);
+            const double factoringBefore = SparseFactor<Complex>::factorizationCpuMs();
             const Timing e = measure([&] { keep(std::abs(smallestEig<Complex>(E, x)(0, 0))); }, 0, 1);
+            const double factoring = SparseFactor<Complex>::factorizationCpuMs() - factoringBefore;
             if (i < warmup) continue;
-            factorRuns.push_back(f);
             eigRuns.push_back(e);
-            differences.push_back(e.medianMs - f.medianMs);
+            iterationRuns.push_back(e.medianMs - factoring);
         }
         const long runs = reps + warmup;
         const double perRunSolves = static_cast<double>(SparseFactor<Complex>::solveCount() - solvesBefore) / runs;
         const double perRunFactorizations =
-            static_cast<double>(SparseFactor<Complex>::factorizationCount() - factorizationsBefore - runs) / runs;
-        const Timing factorTime = summarize(factorRuns), eig = summarize(eigRuns);
-        report.result("scp.factor", F, factorTime, {{"backend", backendName(factor.backend())}});
-        report.result("scp.backsolve", F, solveTime);
-        report.result("scp.smallest_eig", F, eig, {{"iterations", perRunSolves}, {"factorizations", perRunFactorizations}});
-        std::sort(differences.begin(), differences.end());
-        const double iterationsMs = differences[differences.size() / 2];
+            static_cast<double>(SparseFactor<Complex>::factorizationCount() - factorizationsBefore) / runs;
+        report.result("scp.smallest_eig", F, summarize(eigRuns), {{"iterations", perRunSolves}, {"factorizations", perRunFactorizations}});
+        std::sort(iterationRuns.begin(), iterationRuns.end());
+        const double iterationsMs = iterationRuns[iterationRuns.size() / 2];
+        report.note("scp.smallest_eig_without_factoring", iterationsMs, "ms", F);
         report.result("scp.update", F, measure([&] { scp.update(); keep(mesh.texcoord[1].x()); }, warmup,
                                                 repetitionsFor(options, 1.5 * expected)));
         iterationsTotalMs = iterationsMs;
@@ -79,9 +80,10 @@ int main(int argc, char** argv)
         const std::string at = " (" + std::to_string(targetFaces) + " faces)";
         report.target("scp.factorizations_per_eig", factorizations, 1.0, "factorizations per smallestEig call" + at);
         report.target("scp.iteration / backsolve", iterationsTotalMs / (iterations * solveMs), 1.5,
-                      "cost of one inverse power iteration (smallestEig minus a factorization, median of paired runs, per "
-                      "iteration) "
-                      "against one backsolve; " + std::to_string(iterations) + " iterations" + at);
+                      "cost of one inverse power iteration (smallestEig's CPU time minus its factoring, per backsolve it "
+                      "made) against one backsolve; " + std::to_string(iterations) + " iterations" + at);
     }
     return 0;
 }
+
+int main(int argc, char** argv) { return runBenchmark(argc, argv, run); }

@@ -68,9 +68,8 @@ VertexData<int> genusSingularities(const Mesh& mesh, int shift)
 
 }  // namespace
 
-int main(int argc, char** argv)
+int run(const Options& options)
 {
-    const Options options = parseOptions(argc, argv);
     Report report(options);
     double poissonMs = 0, hodgeMs = 0, connectionMs = 0, moveMs = 0, backsolveMs = 0;
     long targetFaces = 0;
@@ -174,3 +173,5 @@ int main(int argc, char** argv)
     }
     return 0;
 }
+
+int main(int argc, char** argv) { return runBenchmark(argc, argv, run); }

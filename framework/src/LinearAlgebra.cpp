@@ -9,11 +9,13 @@
 #include <Eigen/UmfPackSupport>
 #endif
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <complex>
 #include <optional>
 #include <string>
+#include <time.h>
 
 namespace dec {
 
@@ -93,6 +95,26 @@ template <class T> std::atomic<long>& solveCounter()
     return count;
 }
 
+// Process CPU time spent factoring, in nanoseconds.
+template <class T> std::atomic<long long>& factorizationCpuNs()
+{
+    static std::atomic<long long> total{0};
+    return total;
+}
+
+long long processCpuNs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<long long>(t.tv_sec) * 1000000000LL + t.tv_nsec;
+}
+
+// Adds the CPU time of its lifetime to the factorization total, however the scope is left.
+template <class T> struct FactorizationClock {
+    long long start = processCpuNs();
+    ~FactorizationClock() { factorizationCpuNs<T>() += processCpuNs() - start; }
+};
+
 void requireSquare(long rows, long cols, const char* what)
 {
     if (rows != cols)
@@ -108,13 +130,39 @@ void requireRows(long matrixRows, long rhsRows, const char* what)
 }
 
 // Hermitian with a real positive diagonal: the matrices a Cholesky attempt can succeed on.
-template <class T> bool hermitianWithPositiveDiagonal(const SparseMatrix<T>& A)
+// Entry (i, j) is looked up in column i (sorted rows) instead of forming Aᴴ and A − Aᴴ, which at
+// 1M unknowns is two matrices of fresh memory.
+template <class T> bool hermitianWithPositiveDiagonal(const SparseMatrix<T>& matrix)
 {
-    const DenseVector<T> d = A.diagonal();
-    for (Eigen::Index i = 0; i < d.size(); ++i)
-        if (!(std::real(d[i]) > 0.0) || std::imag(d[i]) != 0.0) return false;
-    const SparseMatrix<T> adjoint = A.adjoint();
-    return (A - adjoint).norm() == 0.0;
+    SparseMatrix<T> copy;
+    const SparseMatrix<T>* compressed = &matrix;
+    if (!matrix.isCompressed()) {
+        copy = matrix;
+        copy.makeCompressed();
+        compressed = &copy;
+    }
+    const SparseMatrix<T>& A = *compressed;
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const T* value = A.valuePtr();
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+        bool diagonalSeen = false;
+        for (int k = outer[j]; k < outer[j + 1]; ++k) {
+            const int i = inner[k];
+            if (i == j) {
+                if (!(std::real(value[k]) > 0.0) || std::imag(value[k]) != 0.0) return false;
+                diagonalSeen = true;
+                continue;
+            }
+            const int* begin = inner + outer[i];
+            const int* end = inner + outer[i + 1];
+            const int* mirror = std::lower_bound(begin, end, static_cast<int>(j));
+            const T transposed = mirror != end && *mirror == j ? value[mirror - inner] : T(0);
+            if (value[k] != Eigen::numext::conj(transposed)) return false;
+        }
+        if (!diagonalSeen) return false;  // a zero diagonal entry
+    }
+    return true;
 }
 
 template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
@@ -135,6 +183,22 @@ struct SparseFactor<T>::Impl {
 #ifdef DEC_HAVE_CHOLMOD
     // Eigen's CHOLMOD wrapper, opened up to read the size of the factor.
     struct Cholmod : Eigen::CholmodSupernodalLLT<SparseMatrix<T>> {
+        // Ordering by AMD alone: CHOLMOD's default also runs METIS on large systems and keeps the
+        // better ordering, which on a 500k-vertex mesh Laplacian made the analysis 3.1 s instead
+        // of 0.28 s, for 44% fewer flops but only 6% less factorization time. Supernodes
+        // amalgamated twice as far as the defaults (the dual graph of a triangle mesh has small
+        // ones): 16% less factorization time on both Hodge systems at 1M faces (bench/README.md).
+        Cholmod()
+        {
+            cholmod_common& c = this->cholmod();
+            c.nmethods = 1;
+            c.method[0].ordering = CHOLMOD_AMD;
+            c.nrelax[0] = 8;
+            c.nrelax[1] = 32;
+            c.nrelax[2] = 96;
+            c.zrelax[1] = 0.2;
+            c.zrelax[2] = 0.1;
+        }
         std::size_t bytes() const
         {
             const cholmod_factor* L = this->m_cholmodFactor;
@@ -162,18 +226,20 @@ struct SparseFactor<T>::Impl {
 
     // Cholesky on the automatic backend, kept only when every pivot is positive (A is then positive
     // definite: no pivoting needed). Returns false, with nothing kept, otherwise.
-    bool factorPositiveDefinite(const SparseMatrix<T>& A)
+    bool factorPositiveDefinite(const SparseMatrix<T>& A, double shift)
     {
         backend = chooseCholeskyBackend(A.rows());
 #ifdef DEC_HAVE_CHOLMOD
         if (backend == CholeskyBackend::Cholmod) {
-            cholmod.emplace().compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
+            cholmod.emplace().setShift(shift);
+            cholmod->compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
             if (cholmod->info() == Eigen::Success) return true;
             cholmod.reset();
             return false;
         }
 #endif
         backend = CholeskyBackend::EigenLDLT;
+        ldlt.setShift(shift);
         ldlt.compute(A);  // LDLᵀ without pivoting: D > 0 throughout exactly when A is positive definite
         if (ldlt.info() == Eigen::Success && (ldlt.vectorD().real().array() > 0.0).all() &&
             (ldlt.vectorD().imag().array() == 0.0).all())
@@ -198,9 +264,16 @@ template <class T> void SparseFactor<T>::buildLU(const SparseMatrix<T>& A, LUBac
     compute(A, Kind::LU, CholeskyBackend::Automatic, backend);
 }
 
-template <class T>
-void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend)
+template <class T> void SparseFactor<T>::buildShifted(const SparseMatrix<T>& A, double shift, CholeskyBackend backend)
 {
+    compute(A, Kind::Cholesky, backend, LUBackend::Automatic, shift);
+}
+
+template <class T>
+void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend,
+                              double shift)
+{
+    const FactorizationClock<T> clock;
     requireSquare(A.rows(), A.cols(), "SparseFactor::build");
     auto impl = std::make_unique<Impl>();
     impl->kind = kind;
@@ -208,7 +281,7 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
     ++factorizationCounter<T>();
     ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
     if (kind == Kind::LU && (luBackend == LUBackend::Automatic || luBackend == LUBackend::CholeskyOfPositiveDefinite) &&
-        hermitianWithPositiveDiagonal(A) && impl->factorPositiveDefinite(A)) {
+        hermitianWithPositiveDiagonal(A) && impl->factorPositiveDefinite(A, 0.0)) {
         impl->luBackend = LUBackend::CholeskyOfPositiveDefinite;
     } else if (kind == Kind::LU) {
         impl->backend = CholeskyBackend::EigenLDLT;
@@ -235,7 +308,8 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
         impl->backend = backend == CholeskyBackend::Automatic ? chooseCholeskyBackend(A.rows()) : backend;
 #ifdef DEC_HAVE_CHOLMOD
         if (impl->backend == CholeskyBackend::Cholmod) {
-            impl->cholmod.emplace().compute(A);
+            impl->cholmod.emplace().setShift(shift);
+            impl->cholmod->compute(A);
             if (impl->cholmod->info() != Eigen::Success)
                 throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
         }
@@ -243,6 +317,7 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
         if (impl->backend == CholeskyBackend::Cholmod) impl->backend = CholeskyBackend::EigenLDLT;
 #endif
         if (impl->backend == CholeskyBackend::EigenLDLT) {
+            impl->ldlt.setShift(shift);
             impl->ldlt.compute(A);
             if (impl->ldlt.info() != Eigen::Success)
                 throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
@@ -258,6 +333,7 @@ template <class T> CholeskyBackend SparseFactor<T>::backend() const { return imp
 template <class T> LUBackend SparseFactor<T>::luBackend() const { return impl_ ? impl_->luBackend : LUBackend::EigenSparseLU; }
 template <class T> long SparseFactor<T>::factorizationCount() { return factorizationCounter<T>().load(); }
 template <class T> long SparseFactor<T>::solveCount() { return solveCounter<T>().load(); }
+template <class T> double SparseFactor<T>::factorizationCpuMs() { return 1e-6 * static_cast<double>(factorizationCpuNs<T>().load()); }
 
 template <class T> std::size_t SparseFactor<T>::factorBytes() const
 {

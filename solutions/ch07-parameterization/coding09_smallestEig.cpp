@@ -44,7 +44,8 @@ double shiftFor(const SparseMatrix<T>& A)
 //    energy the lowest eigenvalues, those of nearly holomorphic maps, are tiny and close together
 //    (about 10/|V|²). ε = 1e-8 would make 100k-vertex meshes converge at a crawl; with 1e-12 the
 //    rate stays near λ₁/λ₂ (≈ 0.04 on the curved patch and the hemisphere, at any resolution).
-//  - Cost: the shifted matrix is factored once (Coding 13); each step is one backsolve plus one
+//  - Cost: the shifted matrix is factored once (Coding 13), without being formed (a copy of A
+//    is fresh memory, which costs more than an iteration); each step is one backsolve plus one
 //    product with A for the residual.
 //  - Stopping: once ‖A y − (yᴴAy) y‖ ≤ tolerance · maxAbs(A). Relative, because rounding keeps
 //    the residual above ~1e-16 ‖A‖ (a mesh with a sliver triangle has huge cotangents); 1e-12
@@ -59,7 +60,7 @@ DenseMatrix<T> smallestEig(const SparseMatrix<T>& A, const DenseMatrix<T>& x, do
                                  std::to_string(A.rows()) + "x" + std::to_string(A.cols()) + " and " +
                                  std::to_string(x.rows()) + "x" + std::to_string(x.cols()));
     SparseFactor<T> factor;
-    factor.build(A + T(shiftFor(A)) * identity<T>(A.rows()));
+    factor.buildShifted(A, shiftFor(A));  // A + εI, factored without forming it
 
     const double threshold = tolerance * maxAbs(A);
     DenseMatrix<T> y = x;

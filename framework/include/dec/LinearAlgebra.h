@@ -73,6 +73,9 @@ public:
     // Factor any square A as an LU (counted as one) on the given backend; build(A, Kind::LU) is
     // buildLU(A, Automatic); asking for CholeskyOfPositiveDefinite is asking for Automatic.
     void buildLU(const SparseMatrix<T>& A, LUBackend backend = LUBackend::Automatic);
+    // Cholesky of A + shift·I without forming that matrix (both backends shift the diagonal as
+    // they factor), as an inverse iteration wants it: no copy of A, no fresh memory.
+    void buildShifted(const SparseMatrix<T>& A, double shift, CholeskyBackend backend = CholeskyBackend::Automatic);
     bool empty() const;
     long size() const;
     Kind kind() const;
@@ -89,10 +92,13 @@ public:
     static long factorizationCount(Kind kind);
     // Number of solves (one per call of solve(), whatever the number of columns) so far.
     static long solveCount();
+    // Process CPU milliseconds spent factoring by all SparseFactor<T> objects so far (the
+    // benchmarks separate an algorithm's factorization from the rest of its work with it).
+    static double factorizationCpuMs();
 
 private:
     // Both build()s: counts the factorization, then factors on the chosen backend.
-    void compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend);
+    void compute(const SparseMatrix<T>& A, Kind kind, CholeskyBackend backend, LUBackend luBackend, double shift = 0.0);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
