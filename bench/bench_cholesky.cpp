@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -84,17 +85,23 @@ int run(const Options& options)
         const int warmup = expected > 2000 ? 0 : options.warmup;
 
         Row row{F, 0, 0, 0, 0, ""};
+        // The backends factor in turns, so that the ratio of their medians is not a drift of the machine.
+        std::vector<CholeskyBackend> backends{CholeskyBackend::EigenLDLT};
+        if (cholmodAvailable()) backends.push_back(CholeskyBackend::Cholmod);
+        backends.push_back(CholeskyBackend::Automatic);
+        std::vector<SparseFactor<double>> factors(backends.size());
+        std::vector<std::function<void()>> steps;
+        for (std::size_t i = 0; i < backends.size(); ++i)
+            steps.push_back([&, i] { factors[i].build(A, SparseFactor<double>::Kind::Cholesky, backends[i]); });
+        const std::vector<Timing> timings = measureInterleaved(steps, warmup, repetitionsFor(options, expected));
         std::map<CholeskyBackend, double> factorMs;
-        for (CholeskyBackend backend : {CholeskyBackend::EigenLDLT, CholeskyBackend::Cholmod, CholeskyBackend::Automatic}) {
-            if (backend == CholeskyBackend::Cholmod && !cholmodAvailable()) continue;
-            SparseFactor<double> factor;
-            const Timing t = measure([&] { factor.build(A, SparseFactor<double>::Kind::Cholesky, backend); },
-                                     warmup, repetitionsFor(options, backend == CholeskyBackend::EigenLDLT ? expected : expected / 3));
-            const std::string name = backend == CholeskyBackend::Automatic ? "automatic" : backendName(backend);
-            report.result("cholesky.factor." + name, F, t,
+        for (std::size_t i = 0; i < backends.size(); ++i) {
+            const SparseFactor<double>& factor = factors[i];
+            const std::string name = backends[i] == CholeskyBackend::Automatic ? "automatic" : backendName(backends[i]);
+            report.result("cholesky.factor." + name, F, timings[i],
                           {{"backend", backendName(factor.backend())}, {"factor_mb", factor.factorBytes() / 1048576.0}});
-            factorMs[backend] = t.medianMs;
-            if (backend == CholeskyBackend::Automatic) {
+            factorMs[backends[i]] = timings[i].medianMs;
+            if (backends[i] == CholeskyBackend::Automatic) {
                 row.chosen = backendName(factor.backend());
                 const DenseVector<double> b = DenseVector<double>::Ones(A.rows()) - DenseVector<double>::Unit(A.rows(), 0) * A.rows();
                 const Timing s = measure([&] { keep(factor.solve(b)(1, 0)); }, 1, repetitionsFor(options, expected / 50));

@@ -83,9 +83,6 @@ int run(const Options& options)
 
         VertexData<double> rho(static_cast<std::size_t>(mesh.nVertices()), 0.0), phi;
         for (Vertex v : mesh.vertices()) rho[v] = v.position().z();
-        const Timing poisson = measure([&] { mesh.solveScalarPoissonProblem(rho, phi); keep(phi[3]); }, warmup,
-                                       repetitionsFor(options, expected));
-        report.result("poisson.solve", F, poisson);
 
         SparseMatrix<double> d0, d1, star1;
         report.result("dec.d0", F, measure([&] { ExteriorDerivative0Form<double>::build(mesh, d0); keep(d0.nonZeros()); },
@@ -96,12 +93,15 @@ int run(const Options& options)
                                               options.warmup, repetitionsFor(options, 1e-4 * F)));
 
         const DenseVector<double> omega = testOneForm(mesh);
-        // The decomposition timed piece by piece in each repetition: the operators (constructor), the
-        // 0-form potential (Cholesky, |V| unknowns), the 2-form potential (LU as the notes prescribe,
-        // |F| ≈ 2|V| unknowns) and the harmonic rest; hodge.decomposition is their sum.
-        std::vector<Timing> total, zero, two;
-        const int hodgeReps = repetitionsFor(options, 20 * expected);
+        // In each round one Poisson factor + solve, then the decomposition timed piece by piece: the
+        // operators (constructor), the 0-form potential (Cholesky, |V| unknowns), the 2-form
+        // potential (LU as the notes prescribe, |F| ≈ 2|V| unknowns) and the harmonic rest;
+        // hodge.decomposition is their sum. Alternating keeps the ratio's two medians under the
+        // same machine conditions.
+        std::vector<Timing> poissonRuns, total, zero, two;
+        const int hodgeReps = repetitionsFor(options, 4 * expected);
         for (int i = 0; i < hodgeReps + (warmup > 0 ? 1 : 0); ++i) {
+            const Timing p = measure([&] { mesh.solveScalarPoissonProblem(rho, phi); keep(phi[3]); }, 0, 1);
             std::unique_ptr<HodgeDecomposition> hd;
             DenseVector<double> alpha, beta;
             const Timing build = measure([&] { hd = std::make_unique<HodgeDecomposition>(mesh); }, 0, 1);
@@ -112,10 +112,13 @@ int run(const Options& options)
             Timing sum = build;
             sum.medianMs = build.medianMs + z.medianMs + t.medianMs + h.medianMs;
             sum.wallMedianMs = build.wallMedianMs + z.wallMedianMs + t.wallMedianMs + h.wallMedianMs;
+            poissonRuns.push_back(p);
             total.push_back(sum);
             zero.push_back(z);
             two.push_back(t);
         }
+        const Timing poisson = summarize(poissonRuns);
+        report.result("poisson.solve", F, poisson);
         const Timing hodge = summarize(total);
         report.result("hodge.decomposition", F, hodge);
         report.result("hodge.zero_form_potential", F, summarize(zero));

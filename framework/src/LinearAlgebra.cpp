@@ -28,10 +28,11 @@ bool cholmodAvailable()
 #endif
 }
 
-// Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS) beats Eigen's simplicial
-// LDLT on mesh Laplacians; measured with `bench_cholesky --crossover` (bench/README.md): the two
-// are level between about 64k and 72k unknowns, Eigen is faster below, CHOLMOD faster above.
-constexpr long kCholmodFromUnknowns = 70000;
+// Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS, AMD ordering) beats Eigen's
+// simplicial LDLT on mesh Laplacians; measured with `bench_cholesky --crossover` (bench/README.md):
+// within 10% of each other from 20k to 64k unknowns, CHOLMOD 1.4x faster at 100k and 3.7x at 225k,
+// and 1.4x faster already at 50k with huge pages. From 40k, the worst measured choice is 1.12x.
+constexpr long kCholmodFromUnknowns = 40000;
 
 CholeskyBackend chooseCholeskyBackend(long n)
 {

@@ -44,7 +44,7 @@ std::vector<NamedMesh> testMeshes()
             {"icosphere(4)", generate::icosphere(4)},
             {"disk(5)", generate::disk(5)},
             {"hemisphere(4)", generate::hemisphere(4)},
-            {"torus", generate::torus(2.0, 0.6, 12, 8)},
+            {"torus", generate::torus(2.0, 0.6, 12, 8, true)},  // staggered: no edge with cot α + cot β = 0
             {"noisy sphere", generate::noisySphere(4, 0.15, 7)},
             {"squashed disk", squashedDisk()},
             {"rhombus", flatRhombus()}};
@@ -76,8 +76,9 @@ TEST_CASE("Coding 4: nonzeros only on edges and the diagonal, every diagonal ent
         Mesh& m = t.mesh;
         const SparseMatrix<double> L = test::laplacianInVertexOrder(m);
         std::set<std::pair<int, int>> edges;
-        // Edges whose weight is not zero in exact arithmetic (the diagonals of generate::torus's
-        // planar isosceles trapezoids have cot α = −cot β, so rounding decides whether they show up).
+        // Edges whose weight is not zero in exact arithmetic: where cot α = −cot β (the diagonal of
+        // a planar isosceles trapezoid, as in the unstaggered generated torus) rounding decides
+        // whether an entry shows up. None of these meshes has such an edge (checked below).
         std::vector<double> weights;
         for (Edge e : m.edges()) {
             edges.insert({e.halfedge().vertex().index(), e.halfedge().tipVertex().index()});
@@ -98,8 +99,8 @@ TEST_CASE("Coding 4: nonzeros only on edges and the diagonal, every diagonal ent
                     ++offDiagonal;
                 }
             }
-        CHECK(offDiagonal <= 2 * m.nEdges());
-        CHECK(offDiagonal >= 2 * nonzeroWeights);
+        CHECK(nonzeroWeights == m.nEdges());
+        CHECK(offDiagonal == 2 * m.nEdges());
     }
 }
 
