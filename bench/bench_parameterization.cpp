@@ -44,9 +44,9 @@ int run(const Options& options)
                       {{"backend", backendName(factor.backend())}});
         report.result("scp.backsolve", F, solveTime);
 
-        // smallestEig whole, and its iterations: everything it does besides factoring (forming
-        // nothing, the solves, the mean removal, the residuals), measured inside each call as its
-        // CPU time minus the CPU time SparseFactor spent factoring during it.
+        // smallestEig whole, and its iterations: everything it does besides factoring (the solves,
+        // the mean removals, the residuals), measured inside each call as its CPU time minus the
+        // CPU time SparseFactor spent factoring during it.
         const int reps = repetitionsFor(options, 1.5 * expected);
         std::vector<Timing> eigRuns;
         std::vector<double> iterationRuns;
