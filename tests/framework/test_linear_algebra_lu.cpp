@@ -150,28 +150,33 @@ TEST_CASE("automatic LU factors a Hermitian positive definite matrix by Cholesky
     }
 }
 
+namespace {
+
+// The automatic LU of A must not keep a Cholesky attempt: it pivots (chooseLUBackend), and solves
+// A x = b for a known x to the relative tolerance.
+void checkPivotingLU(const SparseMatrix<double>& A, double tolerance)
+{
+    const long n = A.rows();
+    const DenseMatrix<double> x = knownSolution<double>(static_cast<int>(n)), b = A * x;
+    SparseFactor<double> factor;
+    factor.build(A, SparseFactor<double>::Kind::LU);
+    CHECK(factor.luBackend() == chooseLUBackend(n));
+    CHECK((factor.solve(b) - x).norm() <= tolerance * x.norm());
+}
+
+}  // namespace
+
 TEST_CASE("automatic LU pivots on a symmetric indefinite matrix whose diagonal is positive", "[linalg][lu]")
 {
-    for (int n : {300, 80000}) {  // the Cholesky attempt fails on Eigen's LDLT and on CHOLMOD
-        const SparseMatrix<double> A = pathMatrix<double>(n, 1.0, 0.9);  // eigenvalues 1 + 1.8 cos(kπ/(n+1))
-        const DenseMatrix<double> x = knownSolution<double>(n), b = A * x;
-        SparseFactor<double> factor;
-        factor.build(A, SparseFactor<double>::Kind::LU);
-        CHECK(factor.luBackend() == chooseLUBackend(n));
-        CHECK((factor.solve(b) - x).norm() <= 1e-10 * x.norm());
-    }
+    for (int n : {300, 80000})  // the Cholesky attempt fails on Eigen's LDLT and on CHOLMOD
+        checkPivotingLU(pathMatrix<double>(n, 1.0, 0.9), 1e-10);  // eigenvalues 1 + 1.8 cos(kπ/(n+1))
 }
 
 TEST_CASE("automatic LU does not take a nearly symmetric matrix for a symmetric one", "[linalg][lu]")
 {
-    const int n = 100;
-    SparseMatrix<double> A = pathMatrix<double>(n, 4.0, 1.0);
+    SparseMatrix<double> A = pathMatrix<double>(100, 4.0, 1.0);
     A.coeffRef(40, 41) += 1e-9;  // Cholesky reads one triangle only and would solve another system
-    const DenseMatrix<double> x = knownSolution<double>(n), b = A * x;
-    SparseFactor<double> factor;
-    factor.build(A, SparseFactor<double>::Kind::LU);
-    CHECK(factor.luBackend() == chooseLUBackend(n));
-    CHECK((factor.solve(b) - x).norm() <= 1e-13 * x.norm());
+    checkPivotingLU(A, 1e-13);
 }
 
 TEST_CASE("the automatic LU backend is one the build has", "[linalg][lu]")
