@@ -227,20 +227,18 @@ struct SparseFactor<T>::Impl {
 
     // Cholesky on the automatic backend, kept only when every pivot is positive (A is then positive
     // definite: no pivoting needed). Returns false, with nothing kept, otherwise.
-    bool factorPositiveDefinite(const SparseMatrix<T>& A, double shift)
+    bool factorPositiveDefinite(const SparseMatrix<T>& A)
     {
         backend = chooseCholeskyBackend(A.rows());
 #ifdef DEC_HAVE_CHOLMOD
         if (backend == CholeskyBackend::Cholmod) {
-            cholmod.emplace().setShift(shift);
-            cholmod->compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
+            cholmod.emplace().compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
             if (cholmod->info() == Eigen::Success) return true;
             cholmod.reset();
             return false;
         }
 #endif
         backend = CholeskyBackend::EigenLDLT;
-        ldlt.setShift(shift);
         ldlt.compute(A);  // LDLᵀ without pivoting: D > 0 throughout exactly when A is positive definite
         if (ldlt.info() == Eigen::Success && (ldlt.vectorD().real().array() > 0.0).all() &&
             (ldlt.vectorD().imag().array() == 0.0).all())
@@ -282,7 +280,7 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
     ++factorizationCounter<T>();
     ++factorizationCounter<T>(kind == Kind::LU ? 1 : 0);
     if (kind == Kind::LU && (luBackend == LUBackend::Automatic || luBackend == LUBackend::CholeskyOfPositiveDefinite) &&
-        hermitianWithPositiveDiagonal(A) && impl->factorPositiveDefinite(A, 0.0)) {
+        hermitianWithPositiveDiagonal(A) && impl->factorPositiveDefinite(A)) {
         impl->luBackend = LUBackend::CholeskyOfPositiveDefinite;
     } else if (kind == Kind::LU) {
         impl->backend = CholeskyBackend::EigenLDLT;
