@@ -1,7 +1,8 @@
 // The grader: the wall time of `grade --reference` over every chapter, and the sandbox's own
 // cost per test, measured with an empty test (the selftest task "ok", which stores one number):
 // grading 21 copies of it against grading 1 gives the cost of one more test, from which the time
-// of running the same runner directly, without the judge, is subtracted.
+// of running the same runner directly, without the judge, is subtracted. The three kinds of run
+// take turns, and the target is the median of the rounds' differences.
 //
 // Usage: bench_grader --bin DIR --root DIR [--quick] [--malloc LABEL] [--reps N]
 // (--quick leaves out the full `grade --reference` run).
@@ -60,20 +61,23 @@ RunTime runMs(const std::vector<std::string>& argv, int& status)
     return t;
 }
 
-// Medians of wall and of CPU time over `reps` runs after one uncounted warm-up run.
-RunTime medianRunMs(const std::vector<std::string>& argv, int reps, int expectedStatus)
+// One run of argv that must exit with `expectedStatus`.
+RunTime checkedRunMs(const std::vector<std::string>& argv, int expectedStatus)
+{
+    int status = 0;
+    const RunTime t = runMs(argv, status);
+    if (status != expectedStatus)
+        throw std::runtime_error(argv[0] + " exited with status " + std::to_string(status) + ", expected " +
+                                 std::to_string(expectedStatus));
+    return t;
+}
+
+RunTime medianOf(std::vector<RunTime> runs)
 {
     std::vector<double> wall, cpu;
-    for (int i = 0; i <= reps; ++i) {
-        int status = 0;
-        const RunTime t = runMs(argv, status);
-        if (status != expectedStatus)
-            throw std::runtime_error(argv[0] + " exited with status " + std::to_string(status) + ", expected " +
-                                     std::to_string(expectedStatus));
-        if (i > 0) {
-            wall.push_back(t.wallMs);
-            cpu.push_back(t.cpuMs);
-        }
+    for (const RunTime& t : runs) {
+        wall.push_back(t.wallMs);
+        cpu.push_back(t.cpuMs);
     }
     std::sort(wall.begin(), wall.end());
     std::sort(cpu.begin(), cpu.end());
@@ -120,14 +124,15 @@ int main(int argc, char** argv)
     try {
         const Options options = parseOptions(static_cast<int>(rest.size()), rest.data());
         Report report(options);
-        const int reps = options.reps > 0 ? options.reps : 5;
+        const int reps = options.reps > 0 ? options.reps : 9;
         char dirTemplate[] = "/tmp/dec-bench-grader-XXXXXX";
         const std::string dir = mkdtemp(dirTemplate);
 
-        // The runner alone, as the judge starts it, without the sandbox.
-        const RunTime direct = medianRunMs({bin + "/grade-runner-selftest", "--task", "selftest.ok", "--mesh",
-                                            root + "/tests/data/octahedron.obj", "--out", dir},
-                                           4 * reps, 0);
+        // The runner alone, as the judge starts it, without the sandbox; the judge with one empty
+        // test and with 21. The three run in turns, so that each round's difference is taken
+        // between runs made under the same load; the target is the median over the rounds.
+        const std::vector<std::string> runner = {bin + "/grade-runner-selftest", "--task", "selftest.ok", "--mesh",
+                                                 root + "/tests/data/octahedron.obj", "--out", dir};
         const std::vector<std::string> judge = {bin + "/grade-selftest", "--runner", bin + "/grade-runner-selftest",
                                                 "--root", root, "--spec"};
         auto withSpec = [&](int copies) {
@@ -135,10 +140,22 @@ int main(int argc, char** argv)
             a.push_back(writeSpec(dir, root, copies));
             return a;
         };
-        const RunTime one = medianRunMs(withSpec(1), reps, 0);
-        const RunTime many = medianRunMs(withSpec(21), reps, 0);
-        // Wall time on a shared machine is mostly waiting for a core, so the target is on CPU time.
-        const RunTime perTest{(many.wallMs - one.wallMs) / 20.0, (many.cpuMs - one.cpuMs) / 20.0};
+        const std::vector<std::string> judgeOne = withSpec(1), judgeMany = withSpec(21);
+        checkedRunMs(runner, 0);  // warm-up: page cache, dynamic loader
+        checkedRunMs(judgeOne, 0);
+        std::vector<RunTime> directRuns, perTestRuns, overheads;
+        for (int round = 0; round < reps; ++round) {
+            std::vector<RunTime> direct;
+            for (int i = 0; i < 5; ++i) direct.push_back(checkedRunMs(runner, 0));
+            const RunTime roundDirect = medianOf(direct);
+            const RunTime one = checkedRunMs(judgeOne, 0), many = checkedRunMs(judgeMany, 0);
+            // Wall time on a shared machine is mostly waiting for a core, so the target is on CPU time.
+            const RunTime perTest{(many.wallMs - one.wallMs) / 20.0, (many.cpuMs - one.cpuMs) / 20.0};
+            directRuns.push_back(roundDirect);
+            perTestRuns.push_back(perTest);
+            overheads.push_back({perTest.wallMs - roundDirect.wallMs, perTest.cpuMs - roundDirect.cpuMs});
+        }
+        const RunTime direct = medianOf(directRuns), perTest = medianOf(perTestRuns), overhead = medianOf(overheads);
         auto result = [&](const std::string& step, double ms, const char* clock) {
             std::cout << nlohmann::json({{"kind", "result"}, {"step", step}, {"faces", 8}, {"median_ms", ms},
                                          {"malloc", options.malloc}, {"clock", clock}})
@@ -151,9 +168,9 @@ int main(int argc, char** argv)
         result("grader.empty_test_wall", perTest.wallMs, "wall");
         std::fprintf(stderr, "  runner alone %.2f ms CPU (%.2f wall), one more graded empty test %.2f ms CPU (%.2f wall)\n",
                      direct.cpuMs, direct.wallMs, perTest.cpuMs, perTest.wallMs);
-        report.target("grader.sandbox_overhead_per_test_ms", perTest.cpuMs - direct.cpuMs, 5.0,
-                      "CPU ms (judge + runner) a graded empty test costs beyond running its runner directly; wall: " +
-                          std::to_string(perTest.wallMs - direct.wallMs) + " ms");
+        report.target("grader.sandbox_overhead_per_test_ms", overhead.cpuMs, 5.0,
+                      "CPU ms (judge + runner) a graded empty test costs beyond running its runner directly, median of " +
+                          std::to_string(reps) + " rounds; wall: " + std::to_string(overhead.wallMs) + " ms");
 
         if (!quick) {
             int status = 0;

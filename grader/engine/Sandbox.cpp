@@ -7,6 +7,8 @@
 #include <pwd.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
@@ -150,13 +152,103 @@ Unprivileged unprivilegedUser()
     return user;
 }
 
+// Everything the child needs, prepared by the parent: the child shares the parent's memory
+// until it calls exec (see startChild), so it must not allocate, lock or write anything but
+// its own stack.
+struct ChildPlan {
+    const char* executable = nullptr;
+    char* const* args = nullptr;
+    char* const* env = nullptr;
+    const char* scratch = nullptr;
+    const char* outPath = nullptr;
+    const char* errPath = nullptr;
+    const std::string* executableName = nullptr;
+    const std::string* scratchName = nullptr;
+    const SandboxAccess* access = nullptr;
+    Unprivileged user;
+    rlim_t cpu = 0, memory = 0, fileSize = 0;
+    int reportPipe = -1;
+    sigset_t parentMask{};
+};
+
+// Reports the failed step and errno through the pipe, with no formatting that could allocate.
 [[noreturn]] void childFail(int pipe, const char* step)
 {
-    const int e = errno;
+    const char* reason = strerrordesc_np(errno);
     char message[256];
-    const int n = snprintf(message, sizeof message, "%s: %s", step, strerror(e));
-    if (n > 0) (void)!write(pipe, message, static_cast<std::size_t>(std::min(n, 255)));
+    std::size_t n = 0;
+    for (const char* part : {step, ": ", reason ? reason : "unknown error"})
+        for (; *part && n < sizeof message; ++part) message[n++] = *part;
+    (void)!write(pipe, message, n);
     _exit(127);
+}
+
+// The child between clone and exec. Privileges are dropped with raw system calls: glibc's
+// setuid would ask every thread of the (shared) process to change its ids, the judge's too.
+int childMain(void* argument)
+{
+    const ChildPlan& plan = *static_cast<const ChildPlan*>(argument);
+    const int report = plan.reportPipe;
+    for (int sig = 1; sig < NSIG; ++sig) {  // the judge's handlers must not run in here
+        struct sigaction current {};
+        if (sigaction(sig, nullptr, &current) == 0 && current.sa_handler != SIG_IGN && current.sa_handler != SIG_DFL)
+            signal(sig, SIG_DFL);
+    }
+    if (setsid() < 0) childFail(report, "setsid");
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (chdir(plan.scratch) != 0) childFail(report, "chdir");
+    const int in = open("/dev/null", O_RDONLY);
+    const int out = open(plan.outPath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(plan.errPath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out < 0 || err < 0) childFail(report, "open output files");
+    if (plan.user.active && (fchown(out, plan.user.uid, plan.user.gid) != 0 || fchown(err, plan.user.uid, plan.user.gid) != 0))
+        childFail(report, "chown output files");
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(err, 2);
+    // Every inherited descriptor but the report pipe: two close_range calls, since one
+    // close() per possible descriptor costs milliseconds of system calls in a virtual machine.
+    const unsigned keep = static_cast<unsigned>(report);
+    if ((keep > 3 && close_range(3, keep - 1, 0) != 0) || close_range(keep + 1, ~0U, 0) != 0) {
+        for (int fd = 3; fd < 4096; ++fd)
+            if (fd != report) close(fd);
+    }
+    if (plan.user.active) {
+        if (syscall(SYS_setgroups, 0, nullptr) != 0 || syscall(SYS_setgid, plan.user.gid) != 0 ||
+            syscall(SYS_setuid, plan.user.uid) != 0)
+            childFail(report, "drop privileges");
+    }
+    limit(RLIMIT_CPU, plan.cpu, plan.cpu + 1);
+    limit(RLIMIT_AS, plan.memory, plan.memory);
+    limit(RLIMIT_FSIZE, plan.fileSize, plan.fileSize);
+    limit(RLIMIT_CORE, 0, 0);
+    limit(RLIMIT_NOFILE, 64, 64);
+    if (geteuid() != 0 && !plan.access->allowProcesses) limit(RLIMIT_NPROC, 0, 0);  // no fork, no threads (root ignores it)
+    prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
+    restrictFileSystem(*plan.executableName, *plan.scratchName, *plan.access);
+    sigprocmask(SIG_SETMASK, &plan.parentMask, nullptr);
+    execve(plan.executable, plan.args, plan.env);
+    childFail(report, "exec");
+}
+
+// Starts the child in the parent's memory (CLONE_VM) and suspends the calling thread until the
+// child has called exec or exited (CLONE_VFORK), as posix_spawn does: no page tables are copied
+// and no copy-on-write faults follow, which is most of what a fork costs the judge. Signals are
+// blocked meanwhile so that no handler runs on the child's stack. Returns the pid or -1.
+pid_t startChild(ChildPlan& plan)
+{
+    constexpr std::size_t stackBytes = 256 * 1024;
+    void* stack = mmap(nullptr, stackBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+    if (stack == MAP_FAILED) return -1;
+    sigset_t all;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &plan.parentMask);
+    const pid_t pid = clone(childMain, static_cast<char*>(stack) + stackBytes, CLONE_VM | CLONE_VFORK | SIGCHLD, &plan);
+    const int cloneError = errno;
+    pthread_sigmask(SIG_SETMASK, &plan.parentMask, nullptr);
+    munmap(stack, stackBytes);
+    errno = cloneError;
+    return pid;
 }
 
 }  // namespace
@@ -211,49 +303,28 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
         result.startError = std::string("pipe: ") + strerror(errno);
         return result;
     }
+    ChildPlan plan;
+    plan.executable = argv[0].c_str();
+    plan.args = args.data();
+    plan.env = env.data();
+    plan.scratch = scratch.c_str();
+    plan.outPath = outPath.c_str();
+    plan.errPath = errPath.c_str();
+    plan.executableName = &argv[0];
+    plan.scratchName = &scratch;
+    plan.access = &access;
+    plan.user = user;
+    plan.cpu = cpu;
+    plan.memory = memory;
+    plan.fileSize = fileSize;
+    plan.reportPipe = report[1];
     const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
+    const pid_t pid = startChild(plan);
     if (pid < 0) {
-        result.startError = std::string("fork: ") + strerror(errno);
+        result.startError = std::string("clone: ") + strerror(errno);
         close(report[0]);
         close(report[1]);
         return result;
-    }
-    if (pid == 0) {
-        close(report[0]);
-        if (setsid() < 0) childFail(report[1], "setsid");
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (chdir(scratch.c_str()) != 0) childFail(report[1], "chdir");
-        const int in = open("/dev/null", O_RDONLY);
-        const int out = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (in < 0 || out < 0 || err < 0) childFail(report[1], "open output files");
-        if (user.active && (fchown(out, user.uid, user.gid) != 0 || fchown(err, user.uid, user.gid) != 0))
-            childFail(report[1], "chown output files");
-        dup2(in, 0);
-        dup2(out, 1);
-        dup2(err, 2);
-        // Every inherited descriptor but the report pipe: two close_range calls, since one
-        // close() per possible descriptor costs milliseconds of system calls in a virtual machine.
-        const unsigned keep = static_cast<unsigned>(report[1]);
-        if ((keep > 3 && close_range(3, keep - 1, 0) != 0) || close_range(keep + 1, ~0U, 0) != 0) {
-            for (int fd = 3; fd < 4096; ++fd)
-                if (fd != report[1]) close(fd);
-        }
-        if (user.active) {
-            if (setgroups(0, nullptr) != 0 || setgid(user.gid) != 0 || setuid(user.uid) != 0)
-                childFail(report[1], "drop privileges");
-        }
-        limit(RLIMIT_CPU, cpu, cpu + 1);
-        limit(RLIMIT_AS, memory, memory);
-        limit(RLIMIT_FSIZE, fileSize, fileSize);
-        limit(RLIMIT_CORE, 0, 0);
-        limit(RLIMIT_NOFILE, 64, 64);
-        if (geteuid() != 0 && !access.allowProcesses) limit(RLIMIT_NPROC, 0, 0);  // no fork, no threads (root ignores it)
-        prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
-        restrictFileSystem(argv[0], scratch, access);
-        execve(argv[0].c_str(), args.data(), env.data());
-        childFail(report[1], "exec");
     }
     close(report[1]);
 
