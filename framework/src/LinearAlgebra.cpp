@@ -9,6 +9,10 @@
 #include <Eigen/UmfPackSupport>
 #endif
 
+#ifdef DEC_HAVE_CHOLMOD
+#include <dlfcn.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -173,6 +177,28 @@ template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
 
 }  // namespace
 
+#ifdef DEC_HAVE_CHOLMOD
+namespace {
+
+// CHOLMOD 3 runs the assembly loops of its supernodal factorization on a fixed four OpenMP
+// threads (a compile-time constant that overrides OMP_NUM_THREADS). When the calling thread is
+// to use a single OpenMP thread, this turns parallel regions off for it: with OMP_NUM_THREADS=1
+// on two cores, the four threads' hand-offs took a third of a 1M-face factorization's CPU time
+// (bench/README.md). The OpenMP runtime is the one CHOLMOD was linked with, looked up at run
+// time, so a CHOLMOD built without OpenMP needs nothing.
+void keepCholmodOnOneThreadWhenAsked()
+{
+    using MaxThreads = int (*)();
+    using SetMaxActiveLevels = void (*)(int);
+    static const auto maxThreads = reinterpret_cast<MaxThreads>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
+    static const auto setMaxActiveLevels =
+        reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+    if (maxThreads && setMaxActiveLevels && maxThreads() == 1) setMaxActiveLevels(0);
+}
+
+}  // namespace
+#endif
+
 template <class T>
 struct SparseFactor<T>::Impl {
     Kind kind = Kind::Cholesky;
@@ -191,6 +217,7 @@ struct SparseFactor<T>::Impl {
         // ones): 16% less factorization time on both Hodge systems at 1M faces (bench/README.md).
         Cholmod()
         {
+            keepCholmodOnOneThreadWhenAsked();
             cholmod_common& c = this->cholmod();
             c.nmethods = 1;
             c.method[0].ordering = CHOLMOD_AMD;
