@@ -17,6 +17,8 @@
 #include <atomic>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <time.h>
@@ -32,15 +34,42 @@ bool cholmodAvailable()
 #endif
 }
 
-// Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS, AMD ordering) beats Eigen's
-// simplicial LDLT on mesh Laplacians; measured with `bench_cholesky --crossover` (bench/README.md):
-// within 10% of each other from 20k to 64k unknowns, CHOLMOD 1.4x faster at 100k and 3.7x at 225k,
-// and 1.4x faster already at 50k with huge pages. From 40k, the worst measured choice is 1.12x.
-constexpr long kCholmodFromUnknowns = 40000;
+// Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS, AMD ordering, one thread)
+// beats Eigen's simplicial LDLT on mesh Laplacians, measured with `bench_cholesky --crossover`
+// (bench/README.md). With 4 KiB pages the two are even at 31k unknowns, LDLT 1.1x faster at 20k
+// and CHOLMOD 1.2x at 50k; where malloc hands out huge pages, CHOLMOD's many fresh allocations
+// fault 512 times less and it is even at 4k unknowns and 2x faster at 20k.
+namespace {
+
+constexpr long kCholmodFromUnknowns = 30000;
+constexpr long kCholmodFromUnknownsWithHugePages = 4000;
+
+// Whether large malloc'd blocks come in transparent huge pages: the kernel gives them to every
+// mapping ("always"), or glibc asks for them (GLIBC_TUNABLES glibc.malloc.hugetlb=1 or 2).
+bool mallocUsesHugePages()
+{
+    static const bool huge = [] {
+        std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+        std::string modes;
+        std::getline(thp, modes);
+        if (modes.find("[always]") != std::string::npos) return true;
+        const char* tunables = std::getenv("GLIBC_TUNABLES");
+        if (!tunables) return false;
+        const std::string t = tunables;
+        const std::string key = "glibc.malloc.hugetlb=";
+        const std::size_t at = t.find(key);
+        return at != std::string::npos && at + key.size() < t.size() && (t[at + key.size()] == '1' || t[at + key.size()] == '2');
+    }();
+    return huge;
+}
+
+long cholmodThreshold() { return mallocUsesHugePages() ? kCholmodFromUnknownsWithHugePages : kCholmodFromUnknowns; }
+
+}  // namespace
 
 CholeskyBackend chooseCholeskyBackend(long n)
 {
-    return cholmodAvailable() && n >= kCholmodFromUnknowns ? CholeskyBackend::Cholmod : CholeskyBackend::EigenLDLT;
+    return cholmodAvailable() && n >= cholmodThreshold() ? CholeskyBackend::Cholmod : CholeskyBackend::EigenLDLT;
 }
 
 std::string backendName(CholeskyBackend backend)
@@ -50,7 +79,7 @@ std::string backendName(CholeskyBackend backend)
     case CholeskyBackend::Cholmod: return "cholmod-supernodal";
     case CholeskyBackend::Automatic: break;
     }
-    return cholmodAvailable() ? "automatic (eigen-ldlt below " + std::to_string(kCholmodFromUnknowns) +
+    return cholmodAvailable() ? "automatic (eigen-ldlt below " + std::to_string(cholmodThreshold()) +
                                     " unknowns, cholmod-supernodal from there)"
                               : "eigen-ldlt";
 }

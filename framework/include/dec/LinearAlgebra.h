@@ -33,7 +33,8 @@ public:
 
 enum class CholeskyBackend { Automatic, EigenLDLT, Cholmod };
 
-// Which backend the build has, and which one Automatic picks for a system of n unknowns.
+// Which backend the build has, and which one Automatic picks for a system of n unknowns (CHOLMOD
+// from a size that is smaller where malloc hands out transparent huge pages).
 bool cholmodAvailable();
 CholeskyBackend chooseCholeskyBackend(long n);
 std::string backendName(CholeskyBackend backend);
