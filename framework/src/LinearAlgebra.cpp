@@ -467,9 +467,12 @@ template <class T> SparseMatrix<T> identity(long n)
 template <class T> SparseMatrix<T> diagonal(const DenseVector<T>& d)
 {
     SparseMatrix<T> D(d.size(), d.size());
-    D.reserve(Eigen::VectorXi::Ones(d.size()));
-    for (Eigen::Index i = 0; i < d.size(); ++i) D.insert(i, i) = d[i];
-    D.makeCompressed();
+    D.resizeNonZeros(d.size());
+    for (Eigen::Index i = 0; i < d.size(); ++i) {
+        D.outerIndexPtr()[i + 1] = static_cast<int>(i + 1);
+        D.innerIndexPtr()[i] = static_cast<int>(i);
+        D.valuePtr()[i] = d[i];
+    }
     return D;
 }
 

@@ -1,37 +1,35 @@
 #include <dec/DiscreteExteriorCalculus.h>
 
-#include <vector>
-
 namespace dec {
+
+// Each star is diagonal: one ratio of dual to primal volume per element, written straight into
+// a diagonal matrix.
 
 template <class T>
 void HodgeStar0Form<T>::build(const Mesh& mesh, SparseMatrix<T>& star0)
 {
-    std::vector<Triplet<T>> entries;
-    entries.reserve(static_cast<std::size_t>(mesh.nVertices()));
-    for (Vertex v : mesh.vertices()) entries.emplace_back(v.index(), v.index(), T(v.dualArea()));
-    star0 = fromTriplets<T>(mesh.nVertices(), mesh.nVertices(), entries);
+    DenseVector<T> d(mesh.nVertices());
+    for (Vertex v : mesh.vertices()) d[v.index()] = T(v.dualArea());
+    star0 = diagonal<T>(d);
 }
 
 template <class T>
 void HodgeStar1Form<T>::build(const Mesh& mesh, SparseMatrix<T>& star1)
 {
-    std::vector<Triplet<T>> entries;
-    entries.reserve(static_cast<std::size_t>(mesh.nEdges()));
+    DenseVector<T> d(mesh.nEdges());
     for (Edge e : mesh.edges()) {
         const HalfEdge h = e.halfedge();
-        entries.emplace_back(e.index(), e.index(), T(0.5 * (h.cotan() + h.flip().cotan())));
+        d[e.index()] = T(0.5 * (h.cotan() + h.flip().cotan()));
     }
-    star1 = fromTriplets<T>(mesh.nEdges(), mesh.nEdges(), entries);
+    star1 = diagonal<T>(d);
 }
 
 template <class T>
 void HodgeStar2Form<T>::build(const Mesh& mesh, SparseMatrix<T>& star2)
 {
-    std::vector<Triplet<T>> entries;
-    entries.reserve(static_cast<std::size_t>(mesh.nFaces()));
-    for (Face f : mesh.faces()) entries.emplace_back(f.index(), f.index(), T(1.0 / f.area()));
-    star2 = fromTriplets<T>(mesh.nFaces(), mesh.nFaces(), entries);
+    DenseVector<T> d(mesh.nFaces());
+    for (Face f : mesh.faces()) d[f.index()] = T(1.0 / f.area());
+    star2 = diagonal<T>(d);
 }
 
 template class HodgeStar0Form<double>;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dec {
@@ -112,6 +113,40 @@ template <class T> DenseMatrix<T> backsolvePositiveDefinite(const SparseFactor<T
 template <class T> SparseMatrix<T> identity(long n);
 template <class T> SparseMatrix<T> diagonal(const DenseVector<T>& d);
 template <class T> SparseMatrix<T> fromTriplets(long rows, long cols, const std::vector<Triplet<T>>& t);
+
+// A rows x cols matrix written column by column into its compressed arrays, without triplets:
+// entries(j, add) calls add(row, value) once per entry of column j (distinct rows, any order).
+// It is called twice per column, to count and then to fill; each column is then sorted by row.
+// For operators with a few entries per column (d0, d1 of a mesh) this costs one pass over the
+// elements and the result's own memory, where triplets cost three times that memory.
+template <class T, class Entries>
+SparseMatrix<T> fromColumns(long rows, long cols, const Entries& entries)
+{
+    SparseMatrix<T> A(rows, cols);
+    int* outer = A.outerIndexPtr();
+    for (long j = 0; j < cols; ++j) {
+        int count = 0;
+        entries(j, [&count](long, const T&) { ++count; });
+        outer[j + 1] = outer[j] + count;
+    }
+    A.resizeNonZeros(outer[cols]);
+    int* inner = A.innerIndexPtr();
+    T* value = A.valuePtr();
+    for (long j = 0; j < cols; ++j) {
+        int k = outer[j];
+        entries(j, [&](long row, const T& v) {
+            inner[k] = static_cast<int>(row);
+            value[k] = v;
+            ++k;
+        });
+        for (int a = outer[j] + 1; a < outer[j + 1]; ++a)  // insertion sort: columns are short
+            for (int b = a; b > outer[j] && inner[b - 1] > inner[b]; --b) {
+                std::swap(inner[b - 1], inner[b]);
+                std::swap(value[b - 1], value[b]);
+            }
+    }
+    return A;
+}
 
 // Frobenius norm of a sparse matrix, and the largest absolute entry (0 for an empty matrix).
 template <class T> double frobeniusNorm(const SparseMatrix<T>& A);
