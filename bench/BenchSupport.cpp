@@ -195,7 +195,10 @@ std::vector<Timing> measureInterleaved(const std::vector<std::function<void()>>&
         for (const auto& step : steps) measure(step, 0, 1, prepare);
     std::vector<std::vector<Timing>> runs(steps.size());
     for (int round = 0; round < reps; ++round)
-        for (std::size_t s = 0; s < steps.size(); ++s) runs[s].push_back(measure(steps[s], 0, 1, prepare));
+        for (std::size_t k = 0; k < steps.size(); ++k) {
+            const std::size_t s = (k + static_cast<std::size_t>(round)) % steps.size();
+            runs[s].push_back(measure(steps[s], 0, 1, prepare));
+        }
     std::vector<Timing> result;
     for (const auto& r : runs) result.push_back(summarize(r));
     return result;

@@ -56,7 +56,8 @@ Timing measure(const std::function<void()>& step, int warmup, int reps, const st
 
 // Runs the steps in turn, one run each per round (`prepare` before every run), warmup + reps
 // rounds: a drift in the machine's speed then reaches every step alike, which keeps ratios of
-// their medians honest on a shared machine. One Timing per step.
+// their medians honest on a shared machine. Each round starts one step further on, so that no
+// step always runs in the memory its same predecessor just freed. One Timing per step.
 std::vector<Timing> measureInterleaved(const std::vector<std::function<void()>>& steps, int warmup, int reps,
                                        const std::function<void()>& prepare = {});
 
