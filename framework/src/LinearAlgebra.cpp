@@ -210,19 +210,22 @@ template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
 namespace {
 
 // CHOLMOD 3 runs the assembly loops of its supernodal factorization on a fixed four OpenMP
-// threads (a compile-time constant that overrides OMP_NUM_THREADS). When the calling thread is
-// to use a single OpenMP thread, this turns parallel regions off for it: with OMP_NUM_THREADS=1
-// on two cores, the four threads' hand-offs took a third of a 1M-face factorization's CPU time
-// (bench/README.md). The OpenMP runtime is the one CHOLMOD was linked with, looked up at run
-// time, so a CHOLMOD built without OpenMP needs nothing.
-void keepCholmodOnOneThreadWhenAsked()
+// threads (a compile-time constant that overrides OMP_NUM_THREADS). Where the calling thread may
+// use fewer than four, this turns OpenMP parallel regions off for it, leaving any parallelism to
+// the BLAS: at 1M faces on two cores the four threads' hand-offs took a third of the CPU time
+// with OMP_NUM_THREADS=1, and with nothing set (two OpenMP and two OpenBLAS threads) the 2-form
+// system's factorization took 3.3 s of wall against 2.0 s without them (bench/README.md). The
+// OpenMP runtime is the one CHOLMOD was linked with, looked up at run time, so a CHOLMOD built
+// without OpenMP needs nothing.
+void keepCholmodWithinOpenMPThreads()
 {
+    constexpr int cholmodThreads = 4;
     using MaxThreads = int (*)();
     using SetMaxActiveLevels = void (*)(int);
     static const auto maxThreads = reinterpret_cast<MaxThreads>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
     static const auto setMaxActiveLevels =
         reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-    if (maxThreads && setMaxActiveLevels && maxThreads() == 1) setMaxActiveLevels(0);
+    if (maxThreads && setMaxActiveLevels && maxThreads() < cholmodThreads) setMaxActiveLevels(0);
 }
 
 }  // namespace
@@ -246,7 +249,7 @@ struct SparseFactor<T>::Impl {
         // ones): 16% less factorization time on both Hodge systems at 1M faces (bench/README.md).
         Cholmod()
         {
-            keepCholmodOnOneThreadWhenAsked();
+            keepCholmodWithinOpenMPThreads();
             cholmod_common& c = this->cholmod();
             c.nmethods = 1;
             c.method[0].ordering = CHOLMOD_AMD;
