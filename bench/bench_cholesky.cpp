@@ -140,7 +140,7 @@ int run(const Options& options)
         // The target is about the choice: the chosen backend's own median against the faster one's.
         // (Two medians of the very same CHOLMOD factorization differed by up to 1.4x at 1M faces
         // with huge pages, which says nothing about the choice.) The automatic step, timed in
-        // the same rounds, shows that choosing adds nothing; its median is in the note.
+        // the same rounds, shows that choosing adds nothing; its median goes into the description.
         report.target("cholesky.automatic / best (" + std::to_string(r.faces) + " faces)", r.chosen / best, 1.2,
                       "the factorization the automatic choice uses (" + r.chosenName + ") against the faster of Eigen LDLT (" +
                           std::to_string(r.ldlt) + " ms) and CHOLMOD supernodal (" + std::to_string(r.cholmod) +
