@@ -204,11 +204,7 @@ template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
     if (!x.allFinite()) throw LinearAlgebraError(std::string(what) + ": the solution is not finite (singular matrix?)");
 }
 
-}  // namespace
-
 #ifdef DEC_HAVE_CHOLMOD
-namespace {
-
 // CHOLMOD 3 runs the assembly loops of its supernodal factorization on a fixed four OpenMP
 // threads (a compile-time constant that overrides OMP_NUM_THREADS). Where the calling thread may
 // use fewer than four, this turns OpenMP parallel regions off for it, leaving any parallelism to
@@ -227,9 +223,9 @@ void keepCholmodWithinOpenMPThreads()
         reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
     if (maxThreads && setMaxActiveLevels && maxThreads() < cholmodThreads) setMaxActiveLevels(0);
 }
+#endif
 
 }  // namespace
-#endif
 
 template <class T>
 struct SparseFactor<T>::Impl {

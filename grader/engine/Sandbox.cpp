@@ -156,14 +156,12 @@ Unprivileged unprivilegedUser()
 // until it calls exec (see startChild), so it must not allocate, lock or write anything but
 // its own stack.
 struct ChildPlan {
-    const char* executable = nullptr;
+    const std::string* executable = nullptr;
     char* const* args = nullptr;
     char* const* env = nullptr;
-    const char* scratch = nullptr;
+    const std::string* scratch = nullptr;
     const char* outPath = nullptr;
     const char* errPath = nullptr;
-    const std::string* executableName = nullptr;
-    const std::string* scratchName = nullptr;
     const SandboxAccess* access = nullptr;
     Unprivileged user;
     rlim_t cpu = 0, memory = 0, fileSize = 0;
@@ -196,7 +194,7 @@ int childMain(void* argument)
     }
     if (setsid() < 0) childFail(report, "setsid");
     prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (chdir(plan.scratch) != 0) childFail(report, "chdir");
+    if (chdir(plan.scratch->c_str()) != 0) childFail(report, "chdir");
     const int in = open("/dev/null", O_RDONLY);
     const int out = open(plan.outPath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = open(plan.errPath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -225,9 +223,9 @@ int childMain(void* argument)
     limit(RLIMIT_NOFILE, 64, 64);
     if (geteuid() != 0 && !plan.access->allowProcesses) limit(RLIMIT_NPROC, 0, 0);  // no fork, no threads (root ignores it)
     prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
-    restrictFileSystem(*plan.executableName, *plan.scratchName, *plan.access);
+    restrictFileSystem(*plan.executable, *plan.scratch, *plan.access);
     sigprocmask(SIG_SETMASK, &plan.parentMask, nullptr);
-    execve(plan.executable, plan.args, plan.env);
+    execve(plan.executable->c_str(), plan.args, plan.env);
     childFail(report, "exec");
 }
 
@@ -304,14 +302,12 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const std::stri
         return result;
     }
     ChildPlan plan;
-    plan.executable = argv[0].c_str();
+    plan.executable = &argv[0];
     plan.args = args.data();
     plan.env = env.data();
-    plan.scratch = scratch.c_str();
+    plan.scratch = &scratch;
     plan.outPath = outPath.c_str();
     plan.errPath = errPath.c_str();
-    plan.executableName = &argv[0];
-    plan.scratchName = &scratch;
     plan.access = &access;
     plan.user = user;
     plan.cpu = cpu;
