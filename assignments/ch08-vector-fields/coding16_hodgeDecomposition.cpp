@@ -8,7 +8,9 @@ namespace dec {
 // the solution of  d0^T star1 d0 alpha = d0^T star1 omega,  one value per vertex. The matrix is
 // the cotan Laplacian: symmetric and positive semidefinite, with the constants in its kernel. Make
 // it definite with pinVertexConstants(mesh, A) (OneForms.h) and solve by Cholesky
-// (solvePositiveDefinite). The operators d0, star1 ... are members, built for you.
+// (solvePositiveDefinite). The operators d0, star1 ... are members, built for you. The products
+// d0.transpose() * star1 * d0 are fine; gramOfColumns / gramOfRows (LinearAlgebra.h) form such
+// matrices faster on large meshes.
 DenseVector<double> HodgeDecomposition::computeZeroFormPotential(const DenseVector<double>& /*omega*/) const
 {
     // TODO(Coding 16)

@@ -3,13 +3,12 @@
 
 namespace dec {
 
-// The Hodge stars are diagonal, so ⋆1 d0 and ⋆1⁻¹ d1ᵀ are d0 and d1ᵀ with scaled rows: one
-// sparse product per system instead of two (at 1M faces each product builds a matrix of
-// millions of entries in fresh memory).
+// The Hodge stars are diagonal, so d0ᵀ ⋆1 d0 and d1 ⋆1⁻¹ d1ᵀ are weighted Gram matrices of d0's
+// columns and d1's rows: formed in one pass each, without a scaled copy of d0 or d1ᵀ (at 1M faces
+// two sparse products cost 0.4-0.5 s per system, most of it in fresh memory).
 DenseVector<double> HodgeDecomposition::computeZeroFormPotential(const DenseVector<double>& omega) const
 {
-    const SparseMatrix<double> star1d0 = star1.diagonal().asDiagonal() * d0;
-    SparseMatrix<double> A = d0.transpose() * star1d0;
+    SparseMatrix<double> A = gramOfColumns(d0, star1.diagonal());
     pinVertexConstants(mesh, A);
     const DenseVector<double> rhs = d0.transpose() * (star1 * omega);
     return solvePositiveDefinite<double>(A, rhs);
@@ -17,8 +16,7 @@ DenseVector<double> HodgeDecomposition::computeZeroFormPotential(const DenseVect
 
 DenseVector<double> HodgeDecomposition::computeTwoFormPotential(const DenseVector<double>& omega) const
 {
-    const SparseMatrix<double> star1InverseD1t = star1Inverse.diagonal().asDiagonal() * d1.transpose();
-    SparseMatrix<double> B = d1 * star1InverseD1t;
+    SparseMatrix<double> B = gramOfRows(d1, star1Inverse.diagonal());
     pinFaceConstants(mesh, B);
     const DenseVector<double> rhs = d1 * omega;
     const DenseVector<double> betaTilde = solveSquare<double>(B, rhs);

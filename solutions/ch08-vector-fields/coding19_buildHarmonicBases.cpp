@@ -5,7 +5,7 @@ namespace dec {
 void HarmonicBases::build(const std::vector<DualLoop>& generators, std::vector<DenseVector<double>>& bases)
 {
     if (laplacian.empty()) {
-        SparseMatrix<double> A = d0.transpose() * star1 * d0;
+        SparseMatrix<double> A = gramOfColumns(d0, star1.diagonal());  // d0ᵀ ⋆1 d0
         pinVertexConstants(mesh, A);
         laplacian.build(A, SparseFactor<double>::Kind::Cholesky);
     }

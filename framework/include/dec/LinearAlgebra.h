@@ -148,6 +148,13 @@ SparseMatrix<T> fromColumns(long rows, long cols, const Entries& entries)
     return A;
 }
 
+// Weighted Gram matrices of a real sparse D with diagonal weights w, both triangles, columns sorted:
+// Dᵀ diag(w) D (w one weight per row of D; d0ᵀ ⋆1 d0 with D = d0, w = ⋆1) and D diag(w) Dᵀ (w one
+// weight per column; d1 ⋆1⁻¹ d1ᵀ). Computed straight into the result's arrays, with no scaled copy
+// of D and no temporary product; LinearAlgebraError when w has the wrong size.
+SparseMatrix<double> gramOfColumns(const SparseMatrix<double>& D, const DenseVector<double>& w);
+SparseMatrix<double> gramOfRows(const SparseMatrix<double>& D, const DenseVector<double>& w);
+
 // Frobenius norm of a sparse matrix, and the largest absolute entry (0 for an empty matrix).
 template <class T> double frobeniusNorm(const SparseMatrix<T>& A);
 template <class T> double maxAbs(const SparseMatrix<T>& A);
