@@ -1,4 +1,5 @@
 #include <dec/LinearAlgebra.h>
+#include <dec/NestedDissection.h>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -238,9 +239,10 @@ struct SparseFactor<T>::Impl {
 #ifdef DEC_HAVE_CHOLMOD
     // Eigen's CHOLMOD wrapper, opened up to read the size of the factor.
     struct Cholmod : Eigen::CholmodSupernodalLLT<SparseMatrix<T>> {
-        // Ordering by AMD alone: CHOLMOD's default also runs METIS on large systems and keeps the
-        // better ordering, which on a 500k-vertex mesh Laplacian made the analysis 3.1 s instead
-        // of 0.28 s, for 44% fewer flops but only 6% less factorization time. Supernodes
+        // Ordered by nested dissection (NestedDissection.h), or by AMD alone where that gives up:
+        // CHOLMOD's default also runs METIS on large systems and keeps the better ordering, which
+        // on a 500k-vertex mesh Laplacian made the analysis 3.1 s instead of 0.28 s, for 44% fewer
+        // flops but only 6% less factorization time. Supernodes
         // amalgamated twice as far as the defaults (the dual graph of a triangle mesh has small
         // ones): 16% less factorization time on both Hodge systems at 1M faces (bench/README.md).
         Cholmod()
@@ -254,6 +256,25 @@ struct SparseFactor<T>::Impl {
             c.nrelax[2] = 96;
             c.zrelax[1] = 0.2;
             c.zrelax[2] = 0.1;
+        }
+        void analyzeAndFactor(const SparseMatrix<T>& A)
+        {
+            std::vector<int> order = nestedDissection(A);
+            if (static_cast<long>(order.size()) != A.rows() || A.rows() == 0) {
+                this->analyzePattern(A);  // AMD
+            } else {
+                cholmod_common& c = this->cholmod();
+                c.method[0].ordering = CHOLMOD_GIVEN;
+                if (this->m_cholmodFactor) cholmod_free_factor(&this->m_cholmodFactor, &c);
+                cholmod_sparse pattern = Eigen::viewAsCholmod(A.template selfadjointView<Eigen::Lower>());
+                this->m_cholmodFactor = cholmod_analyze_p(&pattern, order.data(), nullptr, 0, &c);
+                if (!this->m_cholmodFactor) throw LinearAlgebraError("Cholesky factorization: CHOLMOD's analysis ran out of memory");
+                this->m_isInitialized = true;
+                this->m_info = Eigen::Success;
+                this->m_analysisIsOk = true;
+                this->m_factorizationIsOk = false;
+            }
+            this->factorize(A);
         }
         std::size_t bytes() const
         {
@@ -287,7 +308,7 @@ struct SparseFactor<T>::Impl {
         backend = chooseCholeskyBackend(A.rows());
 #ifdef DEC_HAVE_CHOLMOD
         if (backend == CholeskyBackend::Cholmod) {
-            cholmod.emplace().compute(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
+            cholmod.emplace().analyzeAndFactor(A);  // LLᵀ: NumericalIssue at the first nonpositive pivot
             if (cholmod->info() == Eigen::Success) return true;
             cholmod.reset();
             return false;
@@ -363,7 +384,7 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
 #ifdef DEC_HAVE_CHOLMOD
         if (impl->backend == CholeskyBackend::Cholmod) {
             impl->cholmod.emplace().setShift(shift);
-            impl->cholmod->compute(A);
+            impl->cholmod->analyzeAndFactor(A);
             if (impl->cholmod->info() != Eigen::Success)
                 throw LinearAlgebraError("Cholesky factorization failed: the matrix is not positive definite");
         }
