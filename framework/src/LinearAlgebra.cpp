@@ -257,14 +257,19 @@ struct SparseFactor<T>::Impl {
             c.zrelax[1] = 0.2;
             c.zrelax[2] = 0.1;
         }
+        // Analysis on the better of two orderings, nested dissection (NestedDissection.h) and AMD:
+        // CHOLMOD computes both and keeps the one with the fewer entries in L. AMD alone where the
+        // dissection gives up.
         void analyzeAndFactor(const SparseMatrix<T>& A)
         {
+            cholmod_common& c = this->cholmod();
             std::vector<int> order = nestedDissection(A);
-            if (static_cast<long>(order.size()) != A.rows() || A.rows() == 0) {
+            if (order.empty() || static_cast<long>(order.size()) != A.rows()) {
                 this->analyzePattern(A);  // AMD
             } else {
-                cholmod_common& c = this->cholmod();
+                c.nmethods = 2;
                 c.method[0].ordering = CHOLMOD_GIVEN;
+                c.method[1].ordering = CHOLMOD_AMD;
                 if (this->m_cholmodFactor) cholmod_free_factor(&this->m_cholmodFactor, &c);
                 cholmod_sparse pattern = Eigen::viewAsCholmod(A.template selfadjointView<Eigen::Lower>());
                 this->m_cholmodFactor = cholmod_analyze_p(&pattern, order.data(), nullptr, 0, &c);

@@ -11,6 +11,7 @@ namespace {
 // Regions up to this size keep the breadth-first order they were written in.
 constexpr int kLeafSize = 32;
 
+
 // The adjacency lists of the symmetric pattern: neighbours of v are adjacency[start[v] .. start[v + 1]).
 struct Graph {
     std::vector<int> start, adjacency;
@@ -70,11 +71,9 @@ public:
 private:
     static constexpr int kPlaced = -1;
 
-    // order_[begin, end) holds the unknowns of region `id`, in that order's slots. seed: an unknown
-    // next to the separator the range was cut off by (-1 for none); a search from there already
-    // cuts across the range, and without one the root is found by searching twice.
+    // order_[begin, end) holds the unknowns of region `id`, in that order's slots.
     struct Range {
-        int begin, end, id, seed = -1;
+        int begin, end, id;
     };
 
     // Breadth-first search from root through the unknowns marked id: queue_[0, count) in visiting
@@ -138,31 +137,41 @@ private:
     bool split(const Range& r, std::vector<Range>& pending)
     {
         const int size = r.end - r.begin;
-        int count = search(r.seed >= 0 ? r.seed : order_[r.begin], r.id);
+        int count = search(order_[r.begin], r.id);
         if (count < size) {
             splitComponents(r, count, pending);
             return true;
         }
-        if (r.seed < 0) {
-            // A pseudo-peripheral root: the least connected unknown of the last level, searched again.
-            int root = queue_[count - 1];
-            for (int i = count - 1; i >= 0 && level_[queue_[i]] == level_[queue_[count - 1]]; --i) {
-                const int v = queue_[i];
-                if (g_.start[v + 1] - g_.start[v] < g_.start[root + 1] - g_.start[root]) root = v;
-            }
-            markSearched(count, r.id);
-            count = search(root, r.id);
+        // A pseudo-peripheral root: the least connected unknown of the last level, searched again.
+        int root = queue_[count - 1];
+        for (int i = count - 1; i >= 0 && level_[queue_[i]] == level_[queue_[count - 1]]; --i) {
+            const int v = queue_[i];
+            if (g_.start[v + 1] - g_.start[v] < g_.start[root + 1] - g_.start[root]) root = v;
         }
+        markSearched(count, r.id);
+        count = search(root, r.id);
         const int tag = mark_[queue_[0]];
         const int depth = level_[queue_[count - 1]];
-        // The middle level m: the first at which half of the region has been reached.
-        int m = 0;
-        for (int i = 0; i < count; ++i)
-            if (2 * (i + 1) >= size) {
-                m = level_[queue_[i]];
-                break;
-            }
-        m = std::max(m, 1);
+        // The level m to cut at: the smallest of those that leave each side at least a third of
+        // the region (the first level reaching half of it when none does).
+        levelSize_.assign(static_cast<std::size_t>(depth) + 1, 0);
+        for (int i = 0; i < count; ++i) ++levelSize_[static_cast<std::size_t>(level_[queue_[i]])];
+        int m = -1, before = 0;
+        for (int l = 1; l < depth; ++l) {
+            before += levelSize_[static_cast<std::size_t>(l - 1)];
+            const int after = size - before - levelSize_[static_cast<std::size_t>(l)];
+            if (3 * before >= size && 3 * after >= size &&
+                (m < 0 || levelSize_[static_cast<std::size_t>(l)] < levelSize_[static_cast<std::size_t>(m)]))
+                m = l;
+        }
+        if (m < 0) {
+            for (int i = 0; i < count; ++i)
+                if (2 * (i + 1) >= size) {
+                    m = level_[queue_[i]];
+                    break;
+                }
+            m = std::max(m, 1);
+        }
         const auto tooLarge = [size](int separator) {
             return separator > 16.0 * std::sqrt(static_cast<double>(size)) + 2 * kLeafSize;
         };
@@ -186,24 +195,20 @@ private:
         }
         if (tooLarge(separatorCount)) return false;
         int nearAt = r.begin, farAt = r.begin + nearCount, separatorAt = r.end - separatorCount;
-        int nearSeed = -1, farSeed = -1;  // the first unknowns met on either side of the separator
         for (int i = 0; i < count; ++i) {
-            const int v = queue_[i];
             const int side = scratch_[i];
-            if (side == 0 && level_[v] == m - 1 && nearSeed < 0) nearSeed = v;
-            if (side == 1 && farSeed < 0) farSeed = v;
-            order_[side == 0 ? nearAt++ : side == 1 ? farAt++ : separatorAt++] = v;
+            order_[side == 0 ? nearAt++ : side == 1 ? farAt++ : separatorAt++] = queue_[i];
         }
         for (int i = r.end - separatorCount; i < r.end; ++i) mark_[order_[i]] = kPlaced;
-        pending.push_back({r.begin, r.begin + nearCount, newRegion(r.begin, r.begin + nearCount), nearSeed});
+        pending.push_back({r.begin, r.begin + nearCount, newRegion(r.begin, r.begin + nearCount)});
         pending.push_back({r.begin + nearCount, r.end - separatorCount,
-                           newRegion(r.begin + nearCount, r.end - separatorCount), farSeed});
+                           newRegion(r.begin + nearCount, r.end - separatorCount)});
         return true;
     }
 
     const Graph& g_;
     int n_;
-    std::vector<int> order_, mark_, level_, queue_, scratch_;
+    std::vector<int> order_, mark_, level_, queue_, scratch_, levelSize_;
     int searches_ = 0, regions_ = 0;
 };
 

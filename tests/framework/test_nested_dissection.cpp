@@ -1,6 +1,7 @@
 // nestedDissection: a permutation of every unknown on mesh graphs, their dual graphs, disconnected
-// and isolated unknowns; less factorization work than AMD on a sphere; an empty answer where a level set cannot
-// be a small separator (a dense block, an expander); and CHOLMOD factors solving with either order.
+// and isolated unknowns; less factorization work than AMD on a sphere; an empty answer where a
+// level set cannot be a small separator (a dense block, an expander); and CHOLMOD factors solving
+// with either order (a sphere's dual graph, a disk, an expander).
 
 #include <dec/LinearAlgebra.h>
 #include <dec/MeshGenerators.h>
@@ -144,7 +145,7 @@ TEST_CASE("nestedDissection gives up on graphs without small separators")
     REQUIRE(nestedDissection(graphMatrix(20000, expander)).empty());
 }
 
-TEST_CASE("CHOLMOD factors solve on the nested-dissection order and on the AMD fallback")
+TEST_CASE("CHOLMOD factors solve whichever order they were analysed on")
 {
     if (!cholmodAvailable()) return;
     const Mesh sphere = generate::icosphere(20);
@@ -155,7 +156,9 @@ TEST_CASE("CHOLMOD factors solve on the nested-dissection order and on the AMD f
         const int j = static_cast<int>((state >> 33) % 3000);
         if (j != i) expander.emplace_back(std::max(i, j), std::min(i, j));
     }
-    for (const SparseMatrix<double>& A : {graphMatrix(sphere.nFaces(), facePairs(sphere)), graphMatrix(3000, expander)}) {
+    const Mesh disk = generate::disk(30);  // where AMD's order has the smaller factor
+    for (const SparseMatrix<double>& A : {graphMatrix(sphere.nFaces(), facePairs(sphere)),
+                                          graphMatrix(disk.nVertices(), vertexPairs(disk)), graphMatrix(3000, expander)}) {
         SparseFactor<double> factor;
         factor.build(A, SparseFactor<double>::Kind::Cholesky, CholeskyBackend::Cholmod);
         REQUIRE(factor.backend() == CholeskyBackend::Cholmod);

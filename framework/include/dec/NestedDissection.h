@@ -1,11 +1,14 @@
 #pragma once
 // A fill-reducing elimination order for sparse Cholesky factorizations of mesh operators: nested
-// dissection by breadth-first level structures. A level set in the middle of a breadth-first search
-// from a far-away unknown separates the rest in two; the two halves are ordered first (each
-// dissected the same way) and the separator last, so elimination never fills across it. On the
-// graph of a surface mesh the middle level is a closed curve of O(√n) unknowns, which AMD's greedy
-// choices do not find: at 1M faces the factorization needs 35% fewer flops for the cotan Laplacian
-// and 56% fewer for the dual graph of the Hodge decomposition's 2-form system (bench/README.md).
+// dissection by breadth-first level structures. A level set of a breadth-first search from a
+// far-away unknown separates the rest in two; the two sides are ordered first (each dissected the
+// same way) and the separator last, so elimination never fills across it. The level cut at is the
+// smallest of those leaving each side a third of the unknowns or more. On the graph of a closed
+// surface mesh the levels are closed curves of O(√n) unknowns, which AMD's greedy choices do not
+// find: at 1M faces the factorization needs 42% fewer flops for the cotan Laplacian and 60% fewer
+// for the dual graph of the Hodge decomposition's 2-form system, with 7% and 19% fewer entries in
+// L. On a disk AMD does better (9% fewer entries), so SparseFactor has CHOLMOD compute both and
+// keep the smaller factor (bench/README.md).
 
 #include <dec/LinearAlgebra.h>
 
