@@ -96,9 +96,10 @@ int run(const Options& options)
         // In each round one Poisson factor + solve, then the decomposition timed piece by piece: the
         // operators (constructor), the 0-form potential (Cholesky, |V| unknowns), the 2-form
         // potential (LU as the notes prescribe, |F| ≈ 2|V| unknowns) and the harmonic rest;
-        // hodge.decomposition is their sum. Alternating keeps the ratio's two medians under the
-        // same machine conditions.
-        std::vector<Timing> poissonRuns, total, zero, two;
+        // hodge.decomposition is their sum; then a trivial connection from scratch. Alternating
+        // keeps each ratio's two medians under the same machine conditions.
+        std::vector<Timing> poissonRuns, total, zero, two, connectionRuns;
+        DenseVector<double> angles;
         const int hodgeReps = repetitionsFor(options, 4 * expected);
         for (int i = 0; i < hodgeReps + (warmup > 0 ? 1 : 0); ++i) {
             const Timing p = measure([&] { mesh.solveScalarPoissonProblem(rho, phi); keep(phi[3]); }, 0, 1);
@@ -108,6 +109,12 @@ int run(const Options& options)
             const Timing z = measure([&] { alpha = hd->computeZeroFormPotential(omega); }, 0, 1);
             const Timing t = measure([&] { beta = hd->computeTwoFormPotential(omega); }, 0, 1);
             const Timing h = measure([&] { keep(hd->extractHarmonicPart(omega, alpha, beta).norm()); }, 0, 1);
+            hd.reset();
+            const Timing connection = measure([&] {
+                Connection c(mesh);
+                c.compute(twoSingularities(mesh, 0), angles);
+                keep(angles[1]);
+            }, 0, 1);
             if (i == 0 && warmup > 0) continue;
             Timing sum = build;
             sum.medianMs = build.medianMs + z.medianMs + t.medianMs + h.medianMs;
@@ -116,6 +123,7 @@ int run(const Options& options)
             total.push_back(sum);
             zero.push_back(z);
             two.push_back(t);
+            connectionRuns.push_back(connection);
         }
         const Timing poisson = summarize(poissonRuns);
         report.result("poisson.solve", F, poisson);
@@ -124,12 +132,7 @@ int run(const Options& options)
         report.result("hodge.zero_form_potential", F, summarize(zero));
         report.result("hodge.two_form_potential", F, summarize(two));
 
-        DenseVector<double> angles;
-        const Timing connection = measure([&] {
-            Connection c(mesh);
-            c.compute(twoSingularities(mesh, 0), angles);
-            keep(angles[1]);
-        }, warmup, repetitionsFor(options, 1.5 * expected));
+        const Timing connection = summarize(connectionRuns);
         report.result("connection.from_scratch", F, connection);
 
         Connection c(mesh);

@@ -239,12 +239,12 @@ struct SparseFactor<T>::Impl {
 #ifdef DEC_HAVE_CHOLMOD
     // Eigen's CHOLMOD wrapper, opened up to read the size of the factor.
     struct Cholmod : Eigen::CholmodSupernodalLLT<SparseMatrix<T>> {
-        // Ordered by nested dissection (NestedDissection.h), or by AMD alone where that gives up:
-        // CHOLMOD's default also runs METIS on large systems and keeps the better ordering, which
-        // on a 500k-vertex mesh Laplacian made the analysis 3.1 s instead of 0.28 s, for 44% fewer
-        // flops but only 6% less factorization time. Supernodes
-        // amalgamated twice as far as the defaults (the dual graph of a triangle mesh has small
-        // ones): 16% less factorization time on both Hodge systems at 1M faces (bench/README.md).
+        // AMD unless analyzeAndFactor offers nested dissection too. Not CHOLMOD's default, which
+        // also runs METIS on large systems: on a 500k-vertex mesh Laplacian that made the analysis
+        // 3.1 s instead of 0.28 s, for 44% fewer flops but only 6% less factorization time (our
+        // dissection comes within 4-6% of METIS's flops in 0.15-0.3 s). Supernodes amalgamated
+        // twice as far as the defaults (the dual graph of a triangle mesh has small ones): 16%
+        // less factorization time on both Hodge systems at 1M faces (bench/README.md).
         Cholmod()
         {
             keepCholmodWithinOpenMPThreads();
@@ -258,8 +258,8 @@ struct SparseFactor<T>::Impl {
             c.zrelax[2] = 0.1;
         }
         // Analysis on the better of two orderings, nested dissection (NestedDissection.h) and AMD:
-        // CHOLMOD computes both and keeps the one with the fewer entries in L. AMD alone where the
-        // dissection gives up.
+        // CHOLMOD computes both and keeps the one with the fewer entries in L (the dissection on
+        // closed surfaces, AMD on disks). AMD alone where the dissection gives up.
         void analyzeAndFactor(const SparseMatrix<T>& A)
         {
             cholmod_common& c = this->cholmod();
