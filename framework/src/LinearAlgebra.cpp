@@ -45,6 +45,11 @@ namespace {
 constexpr long kCholmodFromUnknowns = 30000;
 constexpr long kCholmodFromUnknownsWithHugePages = 4000;
 
+// Unknowns from which CHOLMOD is offered nested dissection beside AMD. Icosphere Laplacians,
+// ordering + analysis + factorization, medians of 7 (plain / huge pages): 4 842 unknowns 15% /
+// 10% slower with both orders (AMD kept), 16 002 1-3% slower, 50 412 9% / 14% faster.
+constexpr long kNestedDissectionFromUnknowns = 20000;
+
 // Whether large malloc'd blocks come in transparent huge pages: the kernel gives them to every
 // mapping ("always"), or glibc asks for them (GLIBC_TUNABLES glibc.malloc.hugetlb=1 or 2).
 bool mallocUsesHugePages()
@@ -259,11 +264,13 @@ struct SparseFactor<T>::Impl {
         }
         // Analysis on the better of two orderings, nested dissection (NestedDissection.h) and AMD:
         // CHOLMOD computes both and keeps the one with the fewer entries in L (the dissection on
-        // closed surfaces, AMD on disks). AMD alone where the dissection gives up.
+        // closed surfaces, AMD on disks). AMD alone where the dissection gives up, and below
+        // kNestedDissectionFromUnknowns.
         void analyzeAndFactor(const SparseMatrix<T>& A)
         {
             cholmod_common& c = this->cholmod();
-            std::vector<int> order = nestedDissection(A);
+            std::vector<int> order;
+            if (A.rows() >= kNestedDissectionFromUnknowns) order = nestedDissection(A);
             if (order.empty() || static_cast<long>(order.size()) != A.rows()) {
                 this->analyzePattern(A);  // AMD
             } else {

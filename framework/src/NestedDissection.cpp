@@ -11,7 +11,6 @@ namespace {
 // Regions up to this size keep the breadth-first order they were written in.
 constexpr int kLeafSize = 32;
 
-
 // The adjacency lists of the symmetric pattern: neighbours of v are adjacency[start[v] .. start[v + 1]).
 struct Graph {
     std::vector<int> start, adjacency;

@@ -148,7 +148,7 @@ TEST_CASE("nestedDissection gives up on graphs without small separators")
 TEST_CASE("CHOLMOD factors solve whichever order they were analysed on")
 {
     if (!cholmodAvailable()) return;
-    const Mesh sphere = generate::icosphere(20);
+    const Mesh sphere = generate::icosphere(32);  // 20 480 faces: SparseFactor offers the dissection from 20 000
     std::vector<std::pair<int, int>> expander;
     std::uint64_t state = 99;
     for (int i = 0; i < 3000; ++i) {
@@ -156,7 +156,7 @@ TEST_CASE("CHOLMOD factors solve whichever order they were analysed on")
         const int j = static_cast<int>((state >> 33) % 3000);
         if (j != i) expander.emplace_back(std::max(i, j), std::min(i, j));
     }
-    const Mesh disk = generate::disk(30);  // where AMD's order has the smaller factor
+    const Mesh disk = generate::disk(90);  // 24 571 vertices, where AMD's order has the smaller factor
     for (const SparseMatrix<double>& A : {graphMatrix(sphere.nFaces(), facePairs(sphere)),
                                           graphMatrix(disk.nVertices(), vertexPairs(disk)), graphMatrix(3000, expander)}) {
         SparseFactor<double> factor;
