@@ -91,50 +91,41 @@ void requireWeights(const DenseVector<double>& w, long expected, const char* wha
                                  std::to_string(expected) + " " + per);
 }
 
+// Dᵀ diag(w) D when ofRows is false (result columns walk D's columns, then the rows they meet),
+// D diag(w) Dᵀ when it is true (the same two walks in the other order).
+SparseMatrix<double> gramProduct(const SparseMatrix<double>& D, const DenseVector<double>& w, bool ofRows)
+{
+    const char* name = ofRows ? "gramOfRows" : "gramOfColumns";
+    requireWeights(w, ofRows ? D.cols() : D.rows(), name, ofRows ? "columns" : "rows");
+    if (!D.isCompressed()) {
+        SparseMatrix<double> compressed = D;
+        compressed.makeCompressed();
+        return gramProduct(compressed, w, ofRows);
+    }
+    const RowIndex rows = indexRows(D);
+    const int* outer = D.outerIndexPtr();
+    const int* inner = D.innerIndexPtr();
+    const double* value = D.valuePtr();
+    const auto alongColumn = [&](int c, auto&& f) {
+        for (int k = outer[c]; k < outer[c + 1]; ++k) f(inner[k], value[k]);
+    };
+    const auto alongRow = [&](int r, auto&& f) {
+        for (int s = rows.start[r]; s < rows.start[r + 1]; ++s) f(rows.column[s], value[rows.position[s]]);
+    };
+    if (ofRows) return symmetricProduct(static_cast<int>(D.rows()), w.data(), alongRow, alongColumn);
+    return symmetricProduct(static_cast<int>(D.cols()), w.data(), alongColumn, alongRow);
+}
+
 }  // namespace
 
 SparseMatrix<double> gramOfColumns(const SparseMatrix<double>& D, const DenseVector<double>& w)
 {
-    requireWeights(w, D.rows(), "gramOfColumns", "rows");
-    if (!D.isCompressed()) {
-        SparseMatrix<double> compressed = D;
-        compressed.makeCompressed();
-        return gramOfColumns(compressed, w);
-    }
-    const RowIndex rows = indexRows(D);
-    const int* outer = D.outerIndexPtr();
-    const int* inner = D.innerIndexPtr();
-    const double* value = D.valuePtr();
-    return symmetricProduct(
-        static_cast<int>(D.cols()), w.data(),
-        [&](int j, auto&& f) {
-            for (int k = outer[j]; k < outer[j + 1]; ++k) f(inner[k], value[k]);
-        },
-        [&](int r, auto&& f) {
-            for (int s = rows.start[r]; s < rows.start[r + 1]; ++s) f(rows.column[s], value[rows.position[s]]);
-        });
+    return gramProduct(D, w, false);
 }
 
 SparseMatrix<double> gramOfRows(const SparseMatrix<double>& D, const DenseVector<double>& w)
 {
-    requireWeights(w, D.cols(), "gramOfRows", "columns");
-    if (!D.isCompressed()) {
-        SparseMatrix<double> compressed = D;
-        compressed.makeCompressed();
-        return gramOfRows(compressed, w);
-    }
-    const RowIndex rows = indexRows(D);
-    const int* outer = D.outerIndexPtr();
-    const int* inner = D.innerIndexPtr();
-    const double* value = D.valuePtr();
-    return symmetricProduct(
-        static_cast<int>(D.rows()), w.data(),
-        [&](int j, auto&& f) {
-            for (int s = rows.start[j]; s < rows.start[j + 1]; ++s) f(rows.column[s], value[rows.position[s]]);
-        },
-        [&](int c, auto&& f) {
-            for (int k = outer[c]; k < outer[c + 1]; ++k) f(inner[k], value[k]);
-        });
+    return gramProduct(D, w, true);
 }
 
 }  // namespace dec
