@@ -1,5 +1,6 @@
 #include <dec/LinearAlgebra.h>
 #include <dec/NestedDissection.h>
+#include <dec/SupernodalSolve.h>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -20,8 +21,10 @@
 #include <complex>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <time.h>
 
 namespace dec {
@@ -288,6 +291,25 @@ struct SparseFactor<T>::Impl {
             }
             this->factorize(A);
         }
+        // The factor as SupernodalSolve.h reads it: a real supernodal LLᵀ with int indices; none
+        // otherwise (complex factors are solved by CHOLMOD).
+        std::optional<supernodal::Factor> supernodalView() const
+        {
+            const cholmod_factor* L = this->m_cholmodFactor;
+            if (!L || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE ||
+                L->itype != CHOLMOD_INT || !L->Perm)
+                return std::nullopt;
+            supernodal::Factor f;
+            f.n = static_cast<int>(L->n);
+            f.supernodes = static_cast<int>(L->nsuper);
+            f.firstColumn = static_cast<const int*>(L->super);
+            f.rowStart = static_cast<const int*>(L->pi);
+            f.rows = static_cast<const int*>(L->s);
+            f.valueStart = static_cast<const int*>(L->px);
+            f.values = static_cast<const double*>(L->x);
+            f.permutation = static_cast<const int*>(L->Perm);
+            return f;
+        }
         std::size_t bytes() const
         {
             const cholmod_factor* L = this->m_cholmodFactor;
@@ -298,6 +320,26 @@ struct SparseFactor<T>::Impl {
         }
     };
     std::optional<Cholmod> cholmod;  // constructed when used
+    // The supernodal sweeps' workspace (n + a supernode's rows), kept so that repeated solves do
+    // not fault in fresh pages (~11 µs per 4 KiB here); a solve running while another holds it
+    // uses its own.
+    mutable std::mutex workspaceInUse;
+    mutable std::vector<double> workspace;
+
+    DenseMatrix<T> cholmodSolve(const DenseMatrix<T>& b) const
+    {
+        if constexpr (std::is_same_v<T, double>) {
+            if (const std::optional<supernodal::Factor> factor = cholmod->supernodalView()) {
+                DenseMatrix<T> x(b.rows(), b.cols());
+                std::unique_lock<std::mutex> lock(workspaceInUse, std::try_to_lock);
+                std::vector<double> own;
+                std::vector<double>& w = lock.owns_lock() ? workspace : own;
+                for (Eigen::Index c = 0; c < b.cols(); ++c) supernodal::solve(*factor, b.col(c).data(), x.col(c).data(), w);
+                return x;
+            }
+        }
+        return cholmod->solve(b);
+    }
 #endif
 #ifdef DEC_HAVE_UMFPACK
     // Eigen's UMFPACK wrapper, opened up to read the size of the factor. It keeps pointers to the
@@ -460,7 +502,7 @@ DenseMatrix<T> SparseFactor<T>::solve(const RightHandSide<T>& b) const
             x = impl_->lu.solve(b);
     } else {
 #ifdef DEC_HAVE_CHOLMOD
-        if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmod->solve(b);
+        if (impl_->backend == CholeskyBackend::Cholmod) x = impl_->cholmodSolve(b);
         else
 #endif
             x = impl_->ldlt.solve(b);
