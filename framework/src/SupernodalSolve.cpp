@@ -2,6 +2,7 @@
 #include <dec/SupernodalSolve.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 
 // The vector types below are only passed between always-inlined functions; GCC's note that their
@@ -12,7 +13,19 @@ namespace dec::supernodal {
 
 namespace {
 
-constexpr int kBlockColumns = 8;  // columns of a supernode handled together (one pass over t per block)
+// How far ahead of the block being read (in the direction of the sweep) its own size in bytes is
+// prefetched. The blocks are a few KB, too short for the hardware prefetchers to get going: out of
+// cache the sweeps took 2.4x the time per entry they take in it, and 0.8-0.87x with 4-16 KB ahead
+// (1M-face Laplacian, A/B in one process).
+constexpr long kPrefetchBytes = 8192;
+
+// Asks for the cache lines of bytes [from, from + bytes) counted from block, which may lie outside
+// the factor (a prefetch never faults; the addresses are formed as integers).
+inline __attribute__((always_inline)) void prefetch(const double* block, long from, long bytes)
+{
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(block) + from;
+    for (std::uintptr_t a = begin; a < begin + bytes; a += 64) __builtin_prefetch(reinterpret_cast<const void*>(a));
+}
 
 // Lanes doubles as one GCC vector: 2 for SSE2 (any x86-64), 4 for AVX2.
 template <int Lanes> struct VectorOf;
@@ -55,6 +68,7 @@ struct Block {
 template <int W, int Lanes> inline __attribute__((always_inline)) void forwardColumns(const Block& B, int j, double* t)
 {
     using P = Pack<Lanes>;
+    prefetch(B.column(j), kPrefetchBytes, static_cast<long>(W) * B.nrows * sizeof(double));
     double y[W];
     for (int c = 0; c < W; ++c) {
         const double* col = B.column(j + c);
@@ -83,6 +97,7 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void forwardCo
 template <int W, int Lanes> inline __attribute__((always_inline)) void backwardColumns(const Block& B, int j, double* t)
 {
     using P = Pack<Lanes>;
+    prefetch(B.column(j), -kPrefetchBytes, static_cast<long>(W) * B.nrows * sizeof(double));
     typename P::type acc[W];
     for (int c = 0; c < W; ++c) acc[c] = P::broadcast(0.0);
     const double* first = B.column(j);
@@ -114,15 +129,17 @@ template <int Lanes> inline __attribute__((always_inline)) void forwardSweep(con
         std::copy(y + k, y + k + ncols, t);
         std::fill(t + ncols, t + B.nrows, 0.0);
         int j = 0;
-        for (; j + kBlockColumns <= ncols; j += kBlockColumns) forwardColumns<kBlockColumns, Lanes>(B, j, t);
-        for (; j < ncols; ++j) forwardColumns<1, Lanes>(B, j, t);
+        for (; j + 8 <= ncols; j += 8) forwardColumns<8, Lanes>(B, j, t);
+        if (j + 4 <= ncols) forwardColumns<4, Lanes>(B, j, t), j += 4;
+        if (j + 2 <= ncols) forwardColumns<2, Lanes>(B, j, t), j += 2;
+        if (j < ncols) forwardColumns<1, Lanes>(B, j, t);
         std::copy(t, t + ncols, y + k);
         for (int i = ncols; i < B.nrows; ++i) y[rows[i]] += t[i];
     }
 }
 
 // y ← L⁻ᵀ y, supernode by supernode backwards; within one, the blocks of eight columns from the
-// last, then the leftover first columns one by one.
+// last, then the leftover first columns in blocks of four, two and one.
 template <int Lanes> inline __attribute__((always_inline)) void backwardSweep(const Factor& f, double* y, double* t)
 {
     for (int s = f.supernodes - 1; s >= 0; --s) {
@@ -132,9 +149,11 @@ template <int Lanes> inline __attribute__((always_inline)) void backwardSweep(co
         const Block B{f.values + f.valueStart[s], f.rowStart[s + 1] - f.rowStart[s]};
         std::copy(y + k, y + k + ncols, t);
         for (int i = ncols; i < B.nrows; ++i) t[i] = y[rows[i]];
-        const int leftover = ncols % kBlockColumns;
-        for (int j = ncols - kBlockColumns; j >= leftover; j -= kBlockColumns) backwardColumns<kBlockColumns, Lanes>(B, j, t);
-        for (int j = leftover - 1; j >= 0; --j) backwardColumns<1, Lanes>(B, j, t);
+        int leftover = ncols % 8;
+        for (int j = ncols - 8; j >= leftover; j -= 8) backwardColumns<8, Lanes>(B, j, t);
+        if (leftover >= 4) leftover -= 4, backwardColumns<4, Lanes>(B, leftover, t);
+        if (leftover >= 2) leftover -= 2, backwardColumns<2, Lanes>(B, leftover, t);
+        if (leftover == 1) backwardColumns<1, Lanes>(B, 0, t);
         std::copy(t, t + ncols, y + k);
     }
 }
