@@ -8,7 +8,8 @@
 // CHOLMOD's own solve calls the BLAS twice per supernode; a mesh Laplacian at 1M faces has ~22k
 // supernodes of ~23 columns and ~57 rows, where the calls cost more than the arithmetic. These
 // sweeps instead go through each supernode eight columns at a time in one pass with short
-// vectors: 0.75x CHOLMOD's time with AVX2 and FMA (chosen at run time), about its time without
+// vectors, prefetching ahead of the blocks they read. On that Laplacian's factor: 46-51 ms with
+// AVX2 and FMA (used where the processor has them), 50-57 ms without, CHOLMOD 76-82 ms
 // (bench/README.md).
 
 #include <vector>
