@@ -63,6 +63,20 @@ struct Block {
     const double* column(int j) const { return L + static_cast<long>(j) * nrows; }
 };
 
+// Supernode s: its first column, its column count, its row pattern and its block.
+struct Supernode {
+    int first;
+    int ncols;
+    const int* rows;
+    Block block;
+};
+
+inline Supernode supernode(const Factor& f, int s)
+{
+    return {f.firstColumn[s], f.firstColumn[s + 1] - f.firstColumn[s], f.rows + f.rowStart[s],
+            Block{f.values + f.valueStart[s], f.rowStart[s + 1] - f.rowStart[s]}};
+}
+
 // Forward step for columns j .. j+W-1: solve their W x W triangle in t, then subtract their
 // multiples from every row below (which the caller scatters to the rows' unknowns).
 template <int W, int Lanes> inline __attribute__((always_inline)) void forwardColumns(const Block& B, int j, double* t)
@@ -122,10 +136,7 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void backwardC
 template <int Lanes> inline __attribute__((always_inline)) void forwardSweep(const Factor& f, double* y, double* t)
 {
     for (int s = 0; s < f.supernodes; ++s) {
-        const int k = f.firstColumn[s];
-        const int ncols = f.firstColumn[s + 1] - k;
-        const int* rows = f.rows + f.rowStart[s];
-        const Block B{f.values + f.valueStart[s], f.rowStart[s + 1] - f.rowStart[s]};
+        const auto [k, ncols, rows, B] = supernode(f, s);
         std::copy(y + k, y + k + ncols, t);
         std::fill(t + ncols, t + B.nrows, 0.0);
         int j = 0;
@@ -143,10 +154,7 @@ template <int Lanes> inline __attribute__((always_inline)) void forwardSweep(con
 template <int Lanes> inline __attribute__((always_inline)) void backwardSweep(const Factor& f, double* y, double* t)
 {
     for (int s = f.supernodes - 1; s >= 0; --s) {
-        const int k = f.firstColumn[s];
-        const int ncols = f.firstColumn[s + 1] - k;
-        const int* rows = f.rows + f.rowStart[s];
-        const Block B{f.values + f.valueStart[s], f.rowStart[s + 1] - f.rowStart[s]};
+        const auto [k, ncols, rows, B] = supernode(f, s);
         std::copy(y + k, y + k + ncols, t);
         for (int i = ncols; i < B.nrows; ++i) t[i] = y[rows[i]];
         int leftover = ncols % 8;
