@@ -12,7 +12,7 @@
 #endif
 
 #ifdef DEC_HAVE_CHOLMOD
-#include <dlfcn.h>
+#include "CholmodThreads.h"
 #endif
 
 #include <algorithm>
@@ -33,6 +33,15 @@ bool cholmodAvailable()
 {
 #ifdef DEC_HAVE_CHOLMOD
     return true;
+#else
+    return false;
+#endif
+}
+
+bool cholmodRegionsRunInline()
+{
+#ifdef DEC_HAVE_CHOLMOD
+    return parallelRegionsBoundToFramework();
 #else
     return false;
 #endif
@@ -212,27 +221,6 @@ template <class T> void requireFinite(const DenseMatrix<T>& x, const char* what)
 {
     if (!x.allFinite()) throw LinearAlgebraError(std::string(what) + ": the solution is not finite (singular matrix?)");
 }
-
-#ifdef DEC_HAVE_CHOLMOD
-// CHOLMOD 3 runs the assembly loops of its supernodal factorization on a fixed four OpenMP
-// threads (a compile-time constant that overrides OMP_NUM_THREADS). Where the calling thread may
-// use fewer than four, this turns OpenMP parallel regions off for it, leaving any parallelism to
-// the BLAS: at 1M faces on two cores the four threads' hand-offs took a third of the CPU time
-// with OMP_NUM_THREADS=1, and with nothing set (two OpenMP and two OpenBLAS threads) the 2-form
-// system's factorization took 3.3 s of wall against 2.0 s without them (bench/README.md). The
-// OpenMP runtime is the one CHOLMOD was linked with, looked up at run time, so a CHOLMOD built
-// without OpenMP needs nothing.
-void keepCholmodWithinOpenMPThreads()
-{
-    constexpr int cholmodThreads = 4;
-    using MaxThreads = int (*)();
-    using SetMaxActiveLevels = void (*)(int);
-    static const auto maxThreads = reinterpret_cast<MaxThreads>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
-    static const auto setMaxActiveLevels =
-        reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-    if (maxThreads && setMaxActiveLevels && maxThreads() < cholmodThreads) setMaxActiveLevels(0);
-}
-#endif
 
 }  // namespace
 

@@ -40,6 +40,11 @@ bool cholmodAvailable();
 CholeskyBackend chooseCholeskyBackend(long n);
 std::string backendName(CholeskyBackend backend);
 
+// Whether CHOLMOD's OpenMP regions that would get a single thread run inline on the calling thread
+// rather than through the OpenMP runtime, which gives each a team and a system call to end it
+// (framework/src/CholmodThreads.cpp). True in any program that links the framework with CHOLMOD.
+bool cholmodRegionsRunInline();
+
 // Sparse LU (partial pivoting): Eigen's SparseLU (COLAMD) or UMFPACK. Automatic first tries a
 // Cholesky factorization when A is Hermitian with a positive diagonal, and keeps it only when every
 // pivot comes out positive (A is then positive definite and needs no pivoting; the factor reports
