@@ -49,13 +49,14 @@ bool cholmodRegionsRunInline()
 
 // Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS, AMD ordering, one thread)
 // beats Eigen's simplicial LDLT on mesh Laplacians, measured with `bench_cholesky --crossover`
-// (bench/README.md). With 4 KiB pages the two are even at 31k unknowns, LDLT 1.1x faster at 20k
-// and CHOLMOD 1.2x at 50k; where malloc hands out huge pages, CHOLMOD's many fresh allocations
-// fault 512 times less and it is even at 4k unknowns and 2x faster at 20k.
+// and in the benchmark's alternating rounds (bench/README.md), since CHOLMOD's one-thread OpenMP
+// regions run inline (CholmodThreads.cpp). With 4 KiB pages LDLT is 1.6-2x faster at 1.4k-2.6k
+// unknowns and CHOLMOD 2x faster at 4.8k; where malloc hands out huge pages, CHOLMOD's fresh
+// allocations fault 512 times less and it is 1.2-1.4x faster from 1k unknowns.
 namespace {
 
-constexpr long kCholmodFromUnknowns = 30000;
-constexpr long kCholmodFromUnknownsWithHugePages = 4000;
+constexpr long kCholmodFromUnknowns = 4000;
+constexpr long kCholmodFromUnknownsWithHugePages = 1000;
 
 // Unknowns from which CHOLMOD is offered nested dissection beside AMD. Icosphere Laplacians,
 // ordering + analysis + factorization, medians of 7 (plain / huge pages): 4 842 unknowns 15% /
