@@ -31,15 +31,16 @@ void keepCholmodWithinOpenMPThreads()
 
 // The entry point GCC's code calls for `#pragma omp parallel`. Defined in the framework, it is
 // exported from every program that links CHOLMOD, and the dynamic linker binds CHOLMOD's calls to
-// it (a program's own definitions come first). It runs inline the regions that would get one
-// thread anyway: a failed `if` clause or num_threads(1) (GCC passes 1 for both), no number asked
-// for where the default is one (OMP_NUM_THREADS=1), or no active level left (how keepCholmodWithinOpenMPThreads serializes CHOLMOD). libgomp
-// gives such a region a one-thread team and ends it with a futex wake-up, a system call; CHOLMOD
-// enters a region per supernode and per update, and at 1M faces the 2-form system's factorization
-// made 600k such calls: 1.75 s of CPU time against 0.74 s inline (the 0-form system: 1.15 against
-// 0.60 s). Inline, omp_get_num_threads() and omp_get_thread_num() answer 1 and 0 as in a one-thread
-// team, so CHOLMOD's loops (all statically scheduled) still cover their whole range; only
-// omp_get_level() differs (0 rather than 1). Every other region goes to the runtime's entry point.
+// it (a program's own definitions come first). It runs inline the regions that would get one thread
+// anyway: a failed `if` clause or num_threads(1) (GCC passes 1 for both), no number asked for where
+// the default is one (OMP_NUM_THREADS=1), or no active level left (how
+// keepCholmodWithinOpenMPThreads serializes CHOLMOD). libgomp gives such a region a one-thread team
+// and ends it with a futex wake-up, a system call; CHOLMOD enters a region per supernode and per
+// update, and at 1M faces the 2-form system's factorization made 600k such calls: 1.75 s of CPU
+// time against 0.74 s inline (the 0-form system: 1.15 against 0.60 s). Inline,
+// omp_get_num_threads() and omp_get_thread_num() answer 1 and 0 as in a one-thread team, so
+// CHOLMOD's loops (all statically scheduled) still cover their whole range; only omp_get_level()
+// differs (0 rather than 1). Every other region goes to the runtime's entry point.
 extern "C" void GOMP_parallel(dec::Region region, void* data, unsigned numThreads, unsigned flags)
 {
     using dec::openMP;
