@@ -1,5 +1,7 @@
 #include "CholmodThreads.h"
 
+#include <dec/LinearAlgebra.h>
+
 #include <dlfcn.h>
 
 namespace dec {
@@ -29,6 +31,7 @@ void keepCholmodWithinOpenMPThreads()
 
 }  // namespace dec
 
+#ifdef DEC_HAVE_CHOLMOD
 // The entry point GCC's code calls for `#pragma omp parallel`. Defined in the framework, it is
 // exported from every program that links CHOLMOD, and the dynamic linker binds CHOLMOD's calls to
 // it (a program's own definitions come first). It runs inline the regions that would get one thread
@@ -57,7 +60,13 @@ extern "C" void GOMP_parallel(dec::Region region, void* data, unsigned numThread
     runtimeParallel(region, data, numThreads, flags);
 }
 
-bool dec::parallelRegionsBoundToFramework()
+#endif  // DEC_HAVE_CHOLMOD
+
+bool dec::cholmodRegionsRunInline()
 {
+#ifdef DEC_HAVE_CHOLMOD
     return dlsym(RTLD_DEFAULT, "GOMP_parallel") == reinterpret_cast<void*>(&GOMP_parallel);
+#else
+    return false;
+#endif
 }

@@ -9,7 +9,4 @@ namespace dec {
 // the calling thread. Called before each factorization; does nothing without an OpenMP runtime.
 void keepCholmodWithinOpenMPThreads();
 
-// Whether the dynamic linker bound `#pragma omp parallel` to CholmodThreads.cpp's entry point.
-bool parallelRegionsBoundToFramework();
-
 }  // namespace dec

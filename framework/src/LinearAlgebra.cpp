@@ -38,15 +38,6 @@ bool cholmodAvailable()
 #endif
 }
 
-bool cholmodRegionsRunInline()
-{
-#ifdef DEC_HAVE_CHOLMOD
-    return parallelRegionsBoundToFramework();
-#else
-    return false;
-#endif
-}
-
 // Unknowns from which CHOLMOD's supernodal factorization (on OpenBLAS, AMD ordering, one thread)
 // beats Eigen's simplicial LDLT on mesh Laplacians, measured with `bench_cholesky --crossover`
 // and in the benchmark's alternating rounds (bench/README.md), since CHOLMOD's one-thread OpenMP

@@ -40,6 +40,15 @@ void record(void* data)
     runs.levels.insert(runs.level());
 }
 
+// Once, on the calling thread, outside any team.
+void ranOnceInlineHere(const Runs& runs)
+{
+    CHECK(runs.count == 1);
+    CHECK(runs.threads == std::set<std::thread::id>{std::this_thread::get_id()});
+    CHECK(runs.teamSizes == std::set<int>{1});
+    CHECK(runs.levels == std::set<int>{0});
+}
+
 template <class F> F lookUp(const char* name)
 {
     return reinterpret_cast<F>(dlsym(RTLD_DEFAULT, name));
@@ -69,20 +78,12 @@ TEST_CASE("one-thread OpenMP regions run inline, the others in the runtime's tea
     setMaxActiveLevels(1);
     SECTION("num_threads(1), as GCC passes a failed if clause: once, on this thread")
     {
-        const auto runs = run(1);
-        CHECK(runs->count == 1);
-        CHECK(runs->threads == std::set<std::thread::id>{std::this_thread::get_id()});
-        CHECK(runs->teamSizes == std::set<int>{1});
-        CHECK(runs->levels == std::set<int>{0});
+        ranOnceInlineHere(*run(1));
     }
     SECTION("no active level left, as for CHOLMOD's four threads on fewer allowed: once, on this thread")
     {
         setMaxActiveLevels(0);
-        const auto runs = run(4);
-        CHECK(runs->count == 1);
-        CHECK(runs->threads == std::set<std::thread::id>{std::this_thread::get_id()});
-        CHECK(runs->teamSizes == std::set<int>{1});
-        CHECK(runs->levels == std::set<int>{0});
+        ranOnceInlineHere(*run(4));
     }
     SECTION("two threads asked for and allowed: the runtime's team of two")
     {
