@@ -225,7 +225,8 @@ struct SparseFactor<T>::Impl {
     Eigen::SimplicialLDLT<SparseMatrix<T>> ldlt;
     Eigen::SparseLU<SparseMatrix<T>, Eigen::COLAMDOrdering<int>> lu;
 #ifdef DEC_HAVE_CHOLMOD
-    // Eigen's CHOLMOD wrapper, opened up to read the size of the factor.
+    // Eigen's CHOLMOD wrapper, opened up to read the size of the factor and to repack its values for
+    // the sweeps (SupernodalSolve.h).
     struct Cholmod : Eigen::CholmodSupernodalLLT<SparseMatrix<T>> {
         // AMD unless analyzeAndFactor offers nested dissection too. Not CHOLMOD's default, which
         // also runs METIS on large systems: on a 500k-vertex mesh Laplacian that made the analysis
@@ -252,6 +253,7 @@ struct SparseFactor<T>::Impl {
         void analyzeAndFactor(const SparseMatrix<T>& A)
         {
             cholmod_common& c = this->cholmod();
+            panelStart.clear();
             std::vector<int> order;
             if (A.rows() >= kNestedDissectionFromUnknowns) order = nestedDissection(A);
             if (order.empty() || static_cast<long>(order.size()) != A.rows()) {
@@ -270,25 +272,39 @@ struct SparseFactor<T>::Impl {
                 this->m_factorizationIsOk = false;
             }
             this->factorize(A);
+            if (this->info() == Eigen::Success) packForSweeps();  // CHOLMOD's own solve cannot read the values after this
         }
-        // The factor as SupernodalSolve.h reads it: a real supernodal LLᵀ with int indices; none
-        // otherwise (complex factors are solved by CHOLMOD).
-        std::optional<supernodal::Factor> supernodalView() const
+        // Where the values were rewritten for the sweeps (SupernodalSolve.h) after factoring,
+        // supernode s's panels start at values[panelStart[s]]; empty when they were not (complex
+        // factors, which CHOLMOD solves).
+        std::vector<int> panelStart;
+        void packForSweeps()
         {
-            const cholmod_factor* L = this->m_cholmodFactor;
+            cholmod_factor* L = this->m_cholmodFactor;
             if (!L || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE ||
                 L->itype != CHOLMOD_INT || !L->Perm)
-                return std::nullopt;
-            supernodal::Factor f;
-            f.n = static_cast<int>(L->n);
-            f.supernodes = static_cast<int>(L->nsuper);
-            f.firstColumn = static_cast<const int*>(L->super);
-            f.rowStart = static_cast<const int*>(L->pi);
-            f.rows = static_cast<const int*>(L->s);
-            f.valueStart = static_cast<const int*>(L->px);
-            f.values = static_cast<const double*>(L->x);
-            f.permutation = static_cast<const int*>(L->Perm);
-            return f;
+                return;
+            supernodal::CholmodBlocks blocks;
+            blocks.structure = structure();
+            blocks.blockStart = static_cast<const int*>(L->px);
+            blocks.values = static_cast<double*>(L->x);
+            panelStart = supernodal::packInPlace(blocks);
+        }
+        supernodal::Structure structure() const
+        {
+            const cholmod_factor* L = this->m_cholmodFactor;
+            return {static_cast<int>(L->n),
+                    static_cast<int>(L->nsuper),
+                    static_cast<const int*>(L->super),
+                    static_cast<const int*>(L->pi),
+                    static_cast<const int*>(L->s),
+                    static_cast<const int*>(L->Perm)};
+        }
+        // The factor as the sweeps read it, once packed.
+        std::optional<supernodal::Factor> sweepsFactor() const
+        {
+            if (panelStart.empty()) return std::nullopt;
+            return supernodal::Factor{structure(), panelStart.data(), static_cast<const double*>(this->m_cholmodFactor->x)};
         }
         std::size_t bytes() const
         {
@@ -309,7 +325,7 @@ struct SparseFactor<T>::Impl {
     DenseMatrix<T> cholmodSolve(const DenseMatrix<T>& b) const
     {
         if constexpr (std::is_same_v<T, double>) {
-            if (const std::optional<supernodal::Factor> factor = cholmod->supernodalView()) {
+            if (const std::optional<supernodal::Factor> factor = cholmod->sweepsFactor()) {
                 DenseMatrix<T> x(b.rows(), b.cols());
                 std::unique_lock<std::mutex> lock(workspaceInUse, std::try_to_lock);
                 std::vector<double> own;

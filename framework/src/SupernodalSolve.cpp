@@ -2,7 +2,6 @@
 #include <dec/SupernodalSolve.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cstring>
 
 // The vector types below are only passed between always-inlined functions; GCC's note that their
@@ -13,18 +12,41 @@ namespace dec::supernodal {
 
 namespace {
 
-// How far ahead of the block being read (in the direction of the sweep) its own size in bytes is
-// prefetched. The blocks are a few KB, too short for the hardware prefetchers to get going: out of
-// cache the sweeps took 2.4x the time per entry they take in it, and 0.8-0.87x with 4-16 KB ahead
-// (1M-face Laplacian, A/B in one process).
-constexpr long kPrefetchBytes = 8192;
+// The sweeps' layout. A supernode's columns go in panels: runs of eight, then one run each of
+// four, two and one as its width leaves. A panel of W columns starting at column j of a supernode
+// with nrows rows is stored as
+//   1. its W x W triangle column by column: 1 / L(j+c, j+c), then L(j+r, j+c) for r = c+1 .. W-1;
+//   2. the rows below it in groups of kGroup: for each column, its kGroup entries;
+//   3. the last (nrows - j - W) % kGroup rows one by one: each row's W entries.
+// The panels of a supernode follow one another, and the supernodes too, so the forward sweep reads
+// the values from first to last, and the back sweep, which walks the groups of a panel from the
+// last, from last to first.
+constexpr int kGroup = 4;
 
-// Asks for the cache lines of bytes [from, from + bytes) counted from block, which may lie outside
-// the factor (a prefetch never faults; the addresses are formed as integers).
-inline __attribute__((always_inline)) void prefetch(const double* block, long from, long bytes)
+inline int triangleEntries(int W) { return W * (W + 1) / 2; }
+inline long panelEntries(int W, int j, int nrows) { return triangleEntries(W) + static_cast<long>(W) * (nrows - j - W); }
+// Where column c's part of a W-column triangle begins.
+inline int triangleColumn(int W, int c) { return c * W - c * (c - 1) / 2; }
+
+// visit(W, j) for the panels of a supernode of ncols columns, in order.
+template <class Visit> inline __attribute__((always_inline)) void forEachPanel(int ncols, Visit visit)
 {
-    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(block) + from;
-    for (std::uintptr_t a = begin; a < begin + bytes; a += 64) __builtin_prefetch(reinterpret_cast<const void*>(a));
+    int j = 0;
+    for (; j + 8 <= ncols; j += 8) visit(8, j);
+    if (j + 4 <= ncols) visit(4, j), j += 4;
+    if (j + 2 <= ncols) visit(2, j), j += 2;
+    if (j < ncols) visit(1, j);
+}
+
+// The same panels, last first.
+template <class Visit> inline __attribute__((always_inline)) void forEachPanelBackwards(int ncols, Visit visit)
+{
+    const int rest = ncols % 8;
+    int j = ncols;
+    if (rest & 1) visit(1, j -= 1);
+    if (rest & 2) visit(2, j -= 2);
+    if (rest & 4) visit(4, j -= 4);
+    while (j > 0) visit(8, j -= 8);
 }
 
 // Lanes doubles as one GCC vector: 2 for SSE2 (any x86-64), 4 for AVX2.
@@ -55,113 +77,130 @@ template <int Lanes> struct Pack {
     }
 };
 
-// One supernode's block: nrows x ncols, column-major, leading dimension nrows. t holds the
-// supernode's entries of the solution, row by row of its pattern.
-struct Block {
-    const double* L;
-    int nrows;
-    const double* column(int j) const { return L + static_cast<long>(j) * nrows; }
-};
-
-// Supernode s: its first column, its column count, its row pattern and its block.
-struct Supernode {
-    int first;
-    int ncols;
-    const int* rows;
-    Block block;
-};
-
-inline Supernode supernode(const Factor& f, int s)
-{
-    return {f.firstColumn[s], f.firstColumn[s + 1] - f.firstColumn[s], f.rows + f.rowStart[s],
-            Block{f.values + f.valueStart[s], f.rowStart[s + 1] - f.rowStart[s]}};
-}
-
-// Forward step for columns j .. j+W-1: solve their W x W triangle in t, then subtract their
-// multiples from every row below (which the caller scatters to the rows' unknowns).
-template <int W, int Lanes> inline __attribute__((always_inline)) void forwardColumns(const Block& B, int j, double* t)
+// Forward step for the panel at p (columns j .. j+W-1): solve its triangle in t, the supernode's
+// entries of the solution row by row of its pattern, then subtract its columns' multiples from
+// every row below (which the caller scatters to the rows' unknowns).
+template <int W, int Lanes> inline __attribute__((always_inline)) void forwardPanel(const double* p, int j, int nrows, double* t)
 {
     using P = Pack<Lanes>;
-    prefetch(B.column(j), kPrefetchBytes, static_cast<long>(W) * B.nrows * sizeof(double));
     double y[W];
     for (int c = 0; c < W; ++c) {
-        const double* col = B.column(j + c);
-        y[c] = t[j + c] / col[j + c];
+        y[c] = t[j + c] * p[0];
         t[j + c] = y[c];
-        for (int r = c + 1; r < W; ++r) t[j + r] -= col[j + r] * y[c];
+        for (int r = c + 1; r < W; ++r) t[j + r] -= p[r - c] * y[c];
+        p += W - c;
     }
     typename P::type yy[W];
     for (int c = 0; c < W; ++c) yy[c] = P::broadcast(y[c]);
-    const double* first = B.column(j);
     int i = j + W;
-    for (; i + Lanes <= B.nrows; i += Lanes) {
-        typename P::type s = P::load(t + i);
-        for (int c = 0; c < W; ++c) s -= P::load(first + static_cast<long>(c) * B.nrows + i) * yy[c];
-        P::store(t + i, s);
-    }
-    for (; i < B.nrows; ++i) {
+    for (; i + kGroup <= nrows; i += kGroup, p += kGroup * W)
+        for (int h = 0; h < kGroup; h += Lanes) {
+            typename P::type s = P::load(t + i + h);
+            for (int c = 0; c < W; ++c) s -= P::load(p + kGroup * c + h) * yy[c];
+            P::store(t + i + h, s);
+        }
+    for (; i < nrows; ++i, p += W) {
         double s = t[i];
-        for (int c = 0; c < W; ++c) s -= first[static_cast<long>(c) * B.nrows + i] * y[c];
+        for (int c = 0; c < W; ++c) s -= p[c] * y[c];
         t[i] = s;
     }
 }
 
-// Back step for columns j .. j+W-1 (Lᵀ): their dot products with the rows below (already solved,
-// gathered by the caller), then their W x W triangle transposed, last column first.
-template <int W, int Lanes> inline __attribute__((always_inline)) void backwardColumns(const Block& B, int j, double* t)
+// Back step (Lᵀ) for the panel at p: its columns' dot products with the rows below (already
+// solved, gathered by the caller), last row first, then its triangle transposed, last column first.
+template <int W, int Lanes> inline __attribute__((always_inline)) void backwardPanel(const double* p, int j, int nrows, double* t)
 {
     using P = Pack<Lanes>;
-    prefetch(B.column(j), -kPrefetchBytes, static_cast<long>(W) * B.nrows * sizeof(double));
+    const int below = j + W, groups = (nrows - below) / kGroup, firstLoose = below + kGroup * groups;
+    const double* group0 = p + triangleEntries(W);
+    const double* loose = group0 + static_cast<long>(kGroup) * W * groups;
+    double dot[W];
+    for (int c = 0; c < W; ++c) dot[c] = 0.0;
+    for (int i = nrows - 1; i >= firstLoose; --i) {
+        const double* row = loose + static_cast<long>(i - firstLoose) * W;
+        for (int c = 0; c < W; ++c) dot[c] += row[c] * t[i];
+    }
     typename P::type acc[W];
     for (int c = 0; c < W; ++c) acc[c] = P::broadcast(0.0);
-    const double* first = B.column(j);
-    int i = j + W;
-    for (; i + Lanes <= B.nrows; i += Lanes) {
-        const typename P::type ti = P::load(t + i);
-        for (int c = 0; c < W; ++c) acc[c] += P::load(first + static_cast<long>(c) * B.nrows + i) * ti;
+    for (int g = groups - 1; g >= 0; --g) {
+        const double* q = group0 + static_cast<long>(kGroup) * W * g;
+        const int i = below + kGroup * g;
+        for (int h = 0; h < kGroup; h += Lanes) {
+            const typename P::type ti = P::load(t + i + h);
+            for (int c = 0; c < W; ++c) acc[c] += P::load(q + kGroup * c + h) * ti;
+        }
     }
-    double dot[W];
-    for (int c = 0; c < W; ++c) dot[c] = P::sum(acc[c]);
-    for (; i < B.nrows; ++i)
-        for (int c = 0; c < W; ++c) dot[c] += first[static_cast<long>(c) * B.nrows + i] * t[i];
+    for (int c = 0; c < W; ++c) dot[c] += P::sum(acc[c]);
     for (int c = W - 1; c >= 0; --c) {
-        const double* col = B.column(j + c);
+        const double* column = p + triangleColumn(W, c);
         double v = t[j + c] - dot[c];
-        for (int r = c + 1; r < W; ++r) v -= col[j + r] * t[j + r];
-        t[j + c] = v / col[j + c];
+        for (int r = c + 1; r < W; ++r) v -= column[r - c] * t[j + r];
+        t[j + c] = v * column[0];
     }
+}
+
+template <int Lanes> inline __attribute__((always_inline)) void forwardPanel(int W, const double* p, int j, int nrows, double* t)
+{
+    switch (W) {
+    case 8: forwardPanel<8, Lanes>(p, j, nrows, t); break;
+    case 4: forwardPanel<4, Lanes>(p, j, nrows, t); break;
+    case 2: forwardPanel<2, Lanes>(p, j, nrows, t); break;
+    default: forwardPanel<1, Lanes>(p, j, nrows, t);
+    }
+}
+
+template <int Lanes> inline __attribute__((always_inline)) void backwardPanel(int W, const double* p, int j, int nrows, double* t)
+{
+    switch (W) {
+    case 8: backwardPanel<8, Lanes>(p, j, nrows, t); break;
+    case 4: backwardPanel<4, Lanes>(p, j, nrows, t); break;
+    case 2: backwardPanel<2, Lanes>(p, j, nrows, t); break;
+    default: backwardPanel<1, Lanes>(p, j, nrows, t);
+    }
+}
+
+// Supernode s: its first column, its column and row counts, and its row pattern.
+struct Supernode {
+    int first;
+    int ncols;
+    int nrows;
+    const int* rows;
+};
+
+inline Supernode supernode(const Structure& f, int s)
+{
+    return {f.firstColumn[s], f.firstColumn[s + 1] - f.firstColumn[s], f.rowStart[s + 1] - f.rowStart[s], f.rows + f.rowStart[s]};
 }
 
 // y ← L⁻¹ y, supernode by supernode in order.
 template <int Lanes> inline __attribute__((always_inline)) void forwardSweep(const Factor& f, double* y, double* t)
 {
-    for (int s = 0; s < f.supernodes; ++s) {
-        const auto [k, ncols, rows, B] = supernode(f, s);
+    for (int s = 0; s < f.structure.supernodes; ++s) {
+        const auto [k, ncols, nrows, rows] = supernode(f.structure, s);
         std::copy(y + k, y + k + ncols, t);
-        std::fill(t + ncols, t + B.nrows, 0.0);
-        int j = 0;
-        for (; j + 8 <= ncols; j += 8) forwardColumns<8, Lanes>(B, j, t);
-        if (j + 4 <= ncols) forwardColumns<4, Lanes>(B, j, t), j += 4;
-        if (j + 2 <= ncols) forwardColumns<2, Lanes>(B, j, t), j += 2;
-        if (j < ncols) forwardColumns<1, Lanes>(B, j, t);
+        std::fill(t + ncols, t + nrows, 0.0);
+        const double* p = f.values + f.panelStart[s];
+        forEachPanel(ncols, [&](int W, int j) {
+            forwardPanel<Lanes>(W, p, j, nrows, t);
+            p += panelEntries(W, j, nrows);
+        });
         std::copy(t, t + ncols, y + k);
-        for (int i = ncols; i < B.nrows; ++i) y[rows[i]] += t[i];
+        for (int i = ncols; i < nrows; ++i) y[rows[i]] += t[i];
     }
 }
 
-// y ← L⁻ᵀ y, supernode by supernode backwards; within one, the blocks of eight columns from the
-// last, then the leftover first columns in blocks of four, two and one.
+// y ← L⁻ᵀ y, supernode by supernode backwards, each one's panels from the last.
 template <int Lanes> inline __attribute__((always_inline)) void backwardSweep(const Factor& f, double* y, double* t)
 {
-    for (int s = f.supernodes - 1; s >= 0; --s) {
-        const auto [k, ncols, rows, B] = supernode(f, s);
+    for (int s = f.structure.supernodes - 1; s >= 0; --s) {
+        const auto [k, ncols, nrows, rows] = supernode(f.structure, s);
         std::copy(y + k, y + k + ncols, t);
-        for (int i = ncols; i < B.nrows; ++i) t[i] = y[rows[i]];
-        int leftover = ncols % 8;
-        for (int j = ncols - 8; j >= leftover; j -= 8) backwardColumns<8, Lanes>(B, j, t);
-        if (leftover >= 4) leftover -= 4, backwardColumns<4, Lanes>(B, leftover, t);
-        if (leftover >= 2) leftover -= 2, backwardColumns<2, Lanes>(B, leftover, t);
-        if (leftover == 1) backwardColumns<1, Lanes>(B, 0, t);
+        for (int i = ncols; i < nrows; ++i) t[i] = y[rows[i]];
+        const double* p = f.values + f.panelStart[s + 1];
+        forEachPanelBackwards(ncols, [&](int W, int j) {
+            p -= panelEntries(W, j, nrows);
+            backwardPanel<Lanes>(W, p, j, nrows, t);
+        });
         std::copy(t, t + ncols, y + k);
     }
 }
@@ -191,22 +230,59 @@ bool avx2Available()
 #endif
 }
 
+std::vector<int> packInPlace(const CholmodBlocks& blocks)
+{
+    const Structure& f = blocks.structure;
+    std::vector<int> panelStart(static_cast<std::size_t>(f.supernodes) + 1);
+    std::vector<double> panel;  // one panel's columns from its first row down, copied out of the block
+    double* const values = blocks.values;
+    long out = 0;
+    for (int s = 0; s < f.supernodes; ++s) {
+        panelStart[static_cast<std::size_t>(s)] = static_cast<int>(out);
+        const Supernode node = supernode(f, s);
+        const double* block = values + blocks.blockStart[s];
+        forEachPanel(node.ncols, [&](int W, int j) {
+            // Writing stays behind what is still to be read: a panel takes fewer entries than
+            // its W columns of the block, and every earlier one no more than its own.
+            const int m = node.nrows - j;
+            panel.resize(static_cast<std::size_t>(W) * m);
+            for (int c = 0; c < W; ++c)
+                std::copy_n(block + static_cast<long>(j + c) * node.nrows + j, m, panel.data() + static_cast<long>(c) * m);
+            const auto at = [&](int row, int c) { return panel[static_cast<std::size_t>(c) * m + row]; };
+            double* p = values + out;
+            for (int c = 0; c < W; ++c) {
+                *p++ = 1.0 / at(c, c);
+                for (int r = c + 1; r < W; ++r) *p++ = at(r, c);
+            }
+            int i = W;
+            for (; i + kGroup <= m; i += kGroup)
+                for (int c = 0; c < W; ++c, p += kGroup) std::memcpy(p, &panel[static_cast<std::size_t>(c) * m + i], kGroup * sizeof(double));
+            for (; i < m; ++i)
+                for (int c = 0; c < W; ++c) *p++ = at(i, c);
+            out = p - values;
+        });
+    }
+    panelStart[static_cast<std::size_t>(f.supernodes)] = static_cast<int>(out);
+    return panelStart;
+}
+
 void solve(const Factor& f, const double* b, double* x, std::vector<double>& workspace, Kernel kernel)
 {
     if (kernel == Kernel::Avx2 && !avx2Available())
         throw LinearAlgebraError("supernodal solve: this processor has no AVX2 and FMA");
+    const Structure& st = f.structure;
     int widest = 0;
-    for (int s = 0; s < f.supernodes; ++s) widest = std::max(widest, f.rowStart[s + 1] - f.rowStart[s]);
-    workspace.resize(static_cast<std::size_t>(f.n) + widest);
+    for (int s = 0; s < st.supernodes; ++s) widest = std::max(widest, st.rowStart[s + 1] - st.rowStart[s]);
+    workspace.resize(static_cast<std::size_t>(st.n) + widest);
     double* y = workspace.data();
-    double* t = y + f.n;
-    for (int k = 0; k < f.n; ++k) y[k] = b[f.permutation[k]];
+    double* t = y + st.n;
+    for (int k = 0; k < st.n; ++k) y[k] = b[st.permutation[k]];
 #ifdef DEC_SUPERNODAL_AVX2
     if (kernel == Kernel::Avx2 || (kernel == Kernel::Automatic && avx2Available())) sweepsAvx2(f, y, t);
     else
 #endif
         sweepsPortable(f, y, t);
-    for (int k = 0; k < f.n; ++k) x[f.permutation[k]] = y[k];
+    for (int k = 0; k < st.n; ++k) x[st.permutation[k]] = y[k];
 }
 
 }  // namespace dec::supernodal

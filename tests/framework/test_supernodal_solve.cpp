@@ -1,6 +1,7 @@
 // supernodal::solve against dense solves: factors written by hand from a random sparse L (every
-// supernode width from 1 to 17, so full blocks of eight columns and leftovers; a permutation; the
-// never-read entries above each block's triangle set to NaN), with both kernels and in place; and
+// supernode width from 1 to 17, so full panels of eight columns and leftovers; a permutation; the
+// never-read entries above each block's triangle set to NaN), packed in place for the sweeps and
+// solved with both kernels and in place; and
 // SparseFactor on CHOLMOD solving like Eigen's LDLᵀ, several columns at once and from two threads.
 
 #include <dec/LinearAlgebra.h>
@@ -22,23 +23,21 @@ using namespace dec;
 
 namespace {
 
-// A supernodal factor of A = Pᵀ L Lᵀ P with the arrays it points into.
+// A supernodal factor of A = Pᵀ L Lᵀ P with the arrays it points into, its values in CHOLMOD's
+// layout until pack() rewrites them.
 struct HandFactor {
     Eigen::MatrixXd A;
-    std::vector<int> firstColumn, rowStart, rows, valueStart, permutation;
+    std::vector<int> firstColumn, rowStart, rows, valueStart, permutation, panelStart;
     std::vector<double> values;
-    supernodal::Factor view() const
+    supernodal::Structure structure() const
     {
-        supernodal::Factor f;
-        f.n = static_cast<int>(A.rows());
-        f.supernodes = static_cast<int>(firstColumn.size()) - 1;
-        f.firstColumn = firstColumn.data();
-        f.rowStart = rowStart.data();
-        f.rows = rows.data();
-        f.valueStart = valueStart.data();
-        f.values = values.data();
-        f.permutation = permutation.data();
-        return f;
+        return {static_cast<int>(A.rows()), static_cast<int>(firstColumn.size()) - 1, firstColumn.data(),
+                rowStart.data(),           rows.data(),                                permutation.data()};
+    }
+    supernodal::Factor pack()
+    {
+        panelStart = supernodal::packInPlace({structure(), valueStart.data(), values.data()});
+        return {structure(), panelStart.data(), values.data()};
     }
 };
 
@@ -107,15 +106,23 @@ TEST_CASE("supernodal solve matches a dense solve for every supernode width and 
         {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17}, {17, 16, 9, 8, 1}, {64}, {1, 1, 1, 1, 1, 1}};
     unsigned seed = 1;
     for (const auto& widths : partitions) {
-        const HandFactor h = randomFactor(widths, seed++);
-        const supernodal::Factor f = h.view();
-        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(f.n, -1.0, 2.0).array().sin() + 0.25;
+        HandFactor h = randomFactor(widths, seed++);
+        // The sweeps' layout keeps the entries on and below each supernode's triangle, nothing else.
+        long kept = 0;
+        for (std::size_t s = 0; s + 1 < h.firstColumn.size(); ++s) {
+            const long ncols = h.firstColumn[s + 1] - h.firstColumn[s], nrows = h.rowStart[s + 1] - h.rowStart[s];
+            kept += ncols * (ncols + 1) / 2 + ncols * (nrows - ncols);
+        }
+        const supernodal::Factor f = h.pack();
+        CHECK(h.panelStart.back() == kept);
+        const int n = f.structure.n;
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin() + 0.25;
         const Eigen::VectorXd expected = h.A.llt().solve(b);
         for (supernodal::Kernel kernel : kernelsHere()) {
             std::vector<double> workspace;
-            Eigen::VectorXd x(f.n);
+            Eigen::VectorXd x(n);
             supernodal::solve(f, b.data(), x.data(), workspace, kernel);
-            INFO("n = " << f.n << ", " << widths.size() << " supernodes, kernel " << static_cast<int>(kernel));
+            INFO("n = " << n << ", " << widths.size() << " supernodes, kernel " << static_cast<int>(kernel));
             CHECK(relativeError(x, expected) < 1e-12);
 
             Eigen::VectorXd inPlace = b;  // b and x the same array, the workspace reused
