@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 // The vector types below are only passed between always-inlined functions; GCC's note that their
 // calling convention differs with and without AVX does not apply.
@@ -28,14 +29,17 @@ inline long panelEntries(int W, int j, int nrows) { return triangleEntries(W) + 
 // Where column c's part of a W-column triangle begins.
 inline int triangleColumn(int W, int c) { return c * W - c * (c - 1) / 2; }
 
-// visit(W, j) for the panels of a supernode of ncols columns, in order.
+// Panel widths as compile-time constants, so that each width gets its own kernel.
+template <int W> using Width = std::integral_constant<int, W>;
+
+// visit(W, j) for the panels of a supernode of ncols columns, in order (W a Width).
 template <class Visit> inline __attribute__((always_inline)) void forEachPanel(int ncols, Visit visit)
 {
     int j = 0;
-    for (; j + 8 <= ncols; j += 8) visit(8, j);
-    if (j + 4 <= ncols) visit(4, j), j += 4;
-    if (j + 2 <= ncols) visit(2, j), j += 2;
-    if (j < ncols) visit(1, j);
+    for (; j + 8 <= ncols; j += 8) visit(Width<8>{}, j);
+    if (j + 4 <= ncols) visit(Width<4>{}, j), j += 4;
+    if (j + 2 <= ncols) visit(Width<2>{}, j), j += 2;
+    if (j < ncols) visit(Width<1>{}, j);
 }
 
 // The same panels, last first.
@@ -43,10 +47,10 @@ template <class Visit> inline __attribute__((always_inline)) void forEachPanelBa
 {
     const int rest = ncols % 8;
     int j = ncols;
-    if (rest & 1) visit(1, j -= 1);
-    if (rest & 2) visit(2, j -= 2);
-    if (rest & 4) visit(4, j -= 4);
-    while (j > 0) visit(8, j -= 8);
+    if (rest & 1) visit(Width<1>{}, j -= 1);
+    if (rest & 2) visit(Width<2>{}, j -= 2);
+    if (rest & 4) visit(Width<4>{}, j -= 4);
+    while (j > 0) visit(Width<8>{}, j -= 8);
 }
 
 // Lanes doubles as one GCC vector: 2 for SSE2 (any x86-64), 4 for AVX2.
@@ -139,26 +143,6 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void backwardP
     }
 }
 
-template <int Lanes> inline __attribute__((always_inline)) void forwardPanel(int W, const double* p, int j, int nrows, double* t)
-{
-    switch (W) {
-    case 8: forwardPanel<8, Lanes>(p, j, nrows, t); break;
-    case 4: forwardPanel<4, Lanes>(p, j, nrows, t); break;
-    case 2: forwardPanel<2, Lanes>(p, j, nrows, t); break;
-    default: forwardPanel<1, Lanes>(p, j, nrows, t);
-    }
-}
-
-template <int Lanes> inline __attribute__((always_inline)) void backwardPanel(int W, const double* p, int j, int nrows, double* t)
-{
-    switch (W) {
-    case 8: backwardPanel<8, Lanes>(p, j, nrows, t); break;
-    case 4: backwardPanel<4, Lanes>(p, j, nrows, t); break;
-    case 2: backwardPanel<2, Lanes>(p, j, nrows, t); break;
-    default: backwardPanel<1, Lanes>(p, j, nrows, t);
-    }
-}
-
 // Supernode s: its first column, its column and row counts, and its row pattern.
 struct Supernode {
     int first;
@@ -180,8 +164,8 @@ template <int Lanes> inline __attribute__((always_inline)) void forwardSweep(con
         std::copy(y + k, y + k + ncols, t);
         std::fill(t + ncols, t + nrows, 0.0);
         const double* p = f.values + f.panelStart[s];
-        forEachPanel(ncols, [&](int W, int j) {
-            forwardPanel<Lanes>(W, p, j, nrows, t);
+        forEachPanel(ncols, [&](auto W, int j) {
+            forwardPanel<decltype(W)::value, Lanes>(p, j, nrows, t);
             p += panelEntries(W, j, nrows);
         });
         std::copy(t, t + ncols, y + k);
@@ -197,9 +181,9 @@ template <int Lanes> inline __attribute__((always_inline)) void backwardSweep(co
         std::copy(y + k, y + k + ncols, t);
         for (int i = ncols; i < nrows; ++i) t[i] = y[rows[i]];
         const double* p = f.values + f.panelStart[s + 1];
-        forEachPanelBackwards(ncols, [&](int W, int j) {
+        forEachPanelBackwards(ncols, [&](auto W, int j) {
             p -= panelEntries(W, j, nrows);
-            backwardPanel<Lanes>(W, p, j, nrows, t);
+            backwardPanel<decltype(W)::value, Lanes>(p, j, nrows, t);
         });
         std::copy(t, t + ncols, y + k);
     }
