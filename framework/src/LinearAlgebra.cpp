@@ -231,20 +231,17 @@ struct SparseFactor<T>::Impl {
         // AMD unless analyzeAndFactor offers nested dissection too. Not CHOLMOD's default, which
         // also runs METIS on large systems: on a 500k-vertex mesh Laplacian that made the analysis
         // 3.1 s instead of 0.28 s, for 44% fewer flops but only 6% less factorization time (our
-        // dissection comes within 4-6% of METIS's flops in 0.15-0.3 s). Supernodes amalgamated
-        // twice as far as the defaults (the dual graph of a triangle mesh has small ones): 16%
-        // less factorization time on both Hodge systems at 1M faces (bench/README.md).
+        // dissection comes within 4-6% of METIS's flops in 0.15-0.3 s). Supernodes amalgamated as
+        // CHOLMOD does by default: twice as far paid while every supernode cost a system call
+        // (CholmodThreads.cpp), but with those regions inline it keeps 23-32% more entries, and a
+        // Poisson factor + solve takes 7-13% and one solve 11-22% longer, at 100k and 1M faces
+        // (bench/README.md).
         Cholmod()
         {
             keepCholmodWithinOpenMPThreads();
             cholmod_common& c = this->cholmod();
             c.nmethods = 1;
             c.method[0].ordering = CHOLMOD_AMD;
-            c.nrelax[0] = 8;
-            c.nrelax[1] = 32;
-            c.nrelax[2] = 96;
-            c.zrelax[1] = 0.2;
-            c.zrelax[2] = 0.1;
         }
         // Analysis on the better of two orderings, nested dissection (NestedDissection.h) and AMD:
         // CHOLMOD computes both and keeps the one with the fewer entries in L (the dissection on
