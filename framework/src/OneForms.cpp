@@ -1,6 +1,8 @@
 #include <dec/OneForms.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <queue>
 
 namespace dec {
@@ -170,26 +172,31 @@ FaceData<Vector3> connectionToFaceVectors(const Mesh& mesh, const DenseVector<do
 
 namespace {
 
-// One representative per connected component: the first vertex of each, in index order.
+// One representative per connected component: the first vertex of each, in index order. The
+// components come from joining the two ends of every edge (union-find, the smaller root kept, so
+// a component's root is its first vertex); no walk around the vertices is needed.
 std::vector<int> componentRoots(const Mesh& mesh, std::vector<int>* componentOfVertex = nullptr)
 {
-    std::vector<int> component(static_cast<std::size_t>(mesh.nVertices()), -1);
-    std::vector<int> roots;
-    for (Vertex start : mesh.vertices()) {
-        if (component[static_cast<std::size_t>(start.index())] >= 0) continue;
-        const int id = static_cast<int>(roots.size());
-        roots.push_back(start.index());
-        std::queue<Vertex> bag;
-        component[static_cast<std::size_t>(start.index())] = id;
-        bag.push(start);
-        while (!bag.empty()) {
-            const Vertex v = bag.front();
-            bag.pop();
-            for (Vertex w : v.adjacentVertices()) {
-                if (component[static_cast<std::size_t>(w.index())] >= 0) continue;
-                component[static_cast<std::size_t>(w.index())] = id;
-                bag.push(w);
-            }
+    const int n = mesh.nVertices();
+    std::vector<int> parent(static_cast<std::size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto root = [&parent](int v) {
+        while (parent[static_cast<std::size_t>(v)] != v)
+            v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+        return v;
+    };
+    for (Edge e : mesh.edges()) {
+        const int a = root(e.halfedge().vertex().index()), b = root(e.halfedge().flip().vertex().index());
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+    std::vector<int> component(static_cast<std::size_t>(n)), roots;
+    for (int v = 0; v < n; ++v) {
+        const int r = root(v);  // r <= v, so r's component is already numbered
+        if (r == v) {
+            component[static_cast<std::size_t>(v)] = static_cast<int>(roots.size());
+            roots.push_back(v);
+        } else {
+            component[static_cast<std::size_t>(v)] = component[static_cast<std::size_t>(r)];
         }
     }
     if (componentOfVertex) *componentOfVertex = std::move(component);
