@@ -234,7 +234,7 @@ struct SparseFactor<T>::Impl {
         // dissection comes within 4-6% of METIS's flops in 0.15-0.3 s). Supernodes amalgamated as
         // CHOLMOD does by default: twice as far paid while every supernode cost a system call
         // (CholmodThreads.cpp), but with those regions inline it keeps 23-32% more entries, and a
-        // Poisson factor + solve takes 7-13% and one solve 11-22% longer, at 100k and 1M faces
+        // Poisson factor + solve takes 3-13% and one solve 10-22% longer, at 100k and 1M faces
         // (bench/README.md).
         Cholmod()
         {
