@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace dec {
 
@@ -13,46 +14,42 @@ Mesh::Mesh(std::vector<Vector3> positions, const std::vector<std::array<int, 3>>
     MeshBuilder::build(*this, std::move(positions), triangles);
 }
 
-namespace {
-
-// Component label of every vertex (labels 0 .. count-1), by flood fill over edges.
-std::vector<int> vertexComponents(const Mesh& mesh, int& count)
+// Union-find over the edges, the smaller root kept, so that each component's root is its first
+// vertex; no walk around the vertices is needed.
+std::vector<int> Mesh::vertexComponents(int& count) const
 {
-    std::vector<int> label(static_cast<std::size_t>(mesh.nVertices()), -1);
-    std::vector<int> stack;
+    const int n = nVertices();
+    std::vector<int> parent(static_cast<std::size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto up = [&parent](int v) -> int& { return parent[static_cast<std::size_t>(v)]; };
+    const auto root = [&up](int v) {
+        while (up(v) != v) v = up(v) = up(up(v));  // path halving
+        return v;
+    };
+    for (Edge e : edges()) {
+        const int a = root(e.halfedge().vertex().index()), b = root(e.halfedge().flip().vertex().index());
+        if (a != b) up(std::max(a, b)) = std::min(a, b);
+    }
+    std::vector<int> label(static_cast<std::size_t>(n));
     count = 0;
-    for (Vertex root : mesh.vertices()) {
-        if (label[static_cast<std::size_t>(root.index())] >= 0) continue;
-        label[static_cast<std::size_t>(root.index())] = count;
-        stack.push_back(root.index());
-        while (!stack.empty()) {
-            Vertex v = mesh.vertex(stack.back());
-            stack.pop_back();
-            for (Vertex w : v.adjacentVertices()) {
-                if (label[static_cast<std::size_t>(w.index())] < 0) {
-                    label[static_cast<std::size_t>(w.index())] = count;
-                    stack.push_back(w.index());
-                }
-            }
-        }
-        ++count;
+    for (int v = 0; v < n; ++v) {
+        const int r = root(v);  // r <= v, so r is already labelled
+        label[static_cast<std::size_t>(v)] = r == v ? count++ : label[static_cast<std::size_t>(r)];
     }
     return label;
 }
 
-}  // namespace
-
 int Mesh::connectedComponents() const
 {
     int count = 0;
-    vertexComponents(*this, count);
+    vertexComponents(count);
     return count;
 }
 
 int Mesh::genus() const
 {
     int count = 0;
-    const std::vector<int> label = vertexComponents(*this, count);
+    const std::vector<int> label = vertexComponents(count);
     // Per component: 2 − 2g − b = V − E + F.
     std::vector<long> chi(static_cast<std::size_t>(count), 0), loops(static_cast<std::size_t>(count), 0);
     for (Vertex v : vertices()) chi[static_cast<std::size_t>(label[static_cast<std::size_t>(v.index())])] += 1;

@@ -1,8 +1,6 @@
 #include <dec/OneForms.h>
 
-#include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <queue>
 
 namespace dec {
@@ -172,33 +170,14 @@ FaceData<Vector3> connectionToFaceVectors(const Mesh& mesh, const DenseVector<do
 
 namespace {
 
-// One representative per connected component: the first vertex of each, in index order. The
-// components come from joining the two ends of every edge (union-find, the smaller root kept, so
-// a component's root is its first vertex); no walk around the vertices is needed.
+// One representative per connected component: the first vertex of each, in index order.
 std::vector<int> componentRoots(const Mesh& mesh, std::vector<int>* componentOfVertex = nullptr)
 {
-    const int n = mesh.nVertices();
-    std::vector<int> parent(static_cast<std::size_t>(n));
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&parent](int v) {
-        while (parent[static_cast<std::size_t>(v)] != v)
-            v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-        return v;
-    };
-    for (Edge e : mesh.edges()) {
-        const int a = root(e.halfedge().vertex().index()), b = root(e.halfedge().flip().vertex().index());
-        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-    }
-    std::vector<int> component(static_cast<std::size_t>(n)), roots;
-    for (int v = 0; v < n; ++v) {
-        const int r = root(v);  // r <= v, so r's component is already numbered
-        if (r == v) {
-            component[static_cast<std::size_t>(v)] = static_cast<int>(roots.size());
-            roots.push_back(v);
-        } else {
-            component[static_cast<std::size_t>(v)] = component[static_cast<std::size_t>(r)];
-        }
-    }
+    int count = 0;
+    std::vector<int> component = mesh.vertexComponents(count);
+    std::vector<int> roots;
+    for (int v = 0; v < mesh.nVertices(); ++v)
+        if (component[static_cast<std::size_t>(v)] == static_cast<int>(roots.size())) roots.push_back(v);
     if (componentOfVertex) *componentOfVertex = std::move(component);
     return roots;
 }

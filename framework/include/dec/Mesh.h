@@ -84,6 +84,9 @@ public:
     // Topology.
     int eulerCharacteristic() const { return nVertices() - nEdges() + nFaces(); }
     int connectedComponents() const;
+    // The connected component of every vertex (by vertex index), numbered 0, 1, ... in the order
+    // of each component's first vertex; `count` receives how many there are.
+    std::vector<int> vertexComponents(int& count) const;
     // Genus of a connected surface, from χ = 2 − 2g − b. For several components, the sum of
     // their genera.
     int genus() const;
