@@ -14,6 +14,9 @@ if(DEC_HAVE_UMFPACK)
   target_include_directories(dec_framework PRIVATE ${UMFPACK_INCLUDE_DIR})
   target_link_libraries(dec_framework PRIVATE ${UMFPACK_LIBRARY})
 endif()
+if(DEC_HAVE_CHOLMOD OR DEC_HAVE_UMFPACK)
+  target_link_libraries(dec_framework PRIVATE ${SUITESPARSECONFIG_LIBRARY})
+endif()
 
 # The OpenGL viewer core (GLFW + OpenGL 3.3 + GLM), when those are installed.
 if(DEC_BUILD_VIEWER)

@@ -14,6 +14,7 @@
 #ifdef DEC_HAVE_CHOLMOD
 #include "CholmodThreads.h"
 #endif
+#include "FactorMemory.h"
 
 #include <algorithm>
 #include <atomic>
@@ -397,6 +398,7 @@ void SparseFactor<T>::compute(const SparseMatrix<T>& A, Kind kind, CholeskyBacke
 {
     const FactorizationClock<T> clock;
     requireSquare(A.rows(), A.cols(), "SparseFactor::build");
+    routeFactorMemoryThroughCache();
     auto impl = std::make_unique<Impl>();
     impl->kind = kind;
     impl->n = A.rows();

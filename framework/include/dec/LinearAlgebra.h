@@ -4,6 +4,7 @@
 // (and the system is large enough for it to pay off), on Eigen's SimplicialLDLT otherwise; sparse
 // LU likewise on UMFPACK or on Eigen's SparseLU.
 
+#include <dec/BlockCache.h>
 #include <dec/Types.h>
 
 #include <Eigen/Core>
@@ -44,6 +45,15 @@ std::string backendName(CholeskyBackend backend);
 // rather than through the OpenMP runtime, which gives each a team and a system call to end it
 // (framework/src/CholmodThreads.cpp). True in any program that links the framework with CHOLMOD.
 bool cholmodRegionsRunInline();
+
+// The memory of released CHOLMOD and UMFPACK factorizations: their blocks from 4 MiB (a factor's
+// values and indices, the larger workspaces) are kept for the next factorization instead of going
+// back to the kernel, which would fault them in and zero them again (BlockCache.h; at 1M faces a
+// Poisson factor + solve took 1.4 s instead of 2.4, bench/README.md). At most DEC_FACTOR_MEMORY_MB
+// MiB (environment; default 1024, 0 keeps none) are kept. releaseFactorMemory() frees what is
+// kept and returns how many bytes that was.
+BlockCache::Statistics factorMemory();
+std::size_t releaseFactorMemory();
 
 // Sparse LU (partial pivoting): Eigen's SparseLU (COLAMD) or UMFPACK. Automatic first tries a
 // Cholesky factorization when A is Hermitian with a positive diagonal, and keeps it only when every
