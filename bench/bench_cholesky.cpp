@@ -114,10 +114,12 @@ int run(const Options& options)
         row.automatic = factorMs[CholeskyBackend::Automatic];
         row.chosen = factorMs.count(factors.back().backend()) ? factorMs[factors.back().backend()] : row.automatic;
 
-        // Peak memory of building the Laplacian and factoring it, against the factor's size.
+        // Peak memory of building the Laplacian and factoring it, against the factor's size: from
+        // nothing, so without the memory earlier factors left for reuse (factorMemory()).
         {
             Mesh fresh = generate::icosphere(icosphereFrequency(size));
             fresh.indexVertices();
+            releaseFactorMemory();
             resetPeakRss();
             const double before = currentRssMb();
             SparseFactor<double> factor;
