@@ -49,7 +49,7 @@ bool cholmodRegionsRunInline();
 // The memory of released CHOLMOD and UMFPACK factorizations: their blocks from 4 MiB (a factor's
 // values and indices, the larger workspaces) are kept for the next factorization instead of going
 // back to the kernel, which would fault them in and zero them again (BlockCache.h; at 1M faces a
-// Poisson factor + solve took 1.4 s instead of 2.4, bench/README.md). At most DEC_FACTOR_MEMORY_MB
+// Poisson factor + solve took 1.5 s instead of 2.6, bench/README.md). At most DEC_FACTOR_MEMORY_MB
 // MiB (environment; default 1024, 0 keeps none) are kept. releaseFactorMemory() frees what is
 // kept and returns how many bytes that was.
 BlockCache::Statistics factorMemory();
