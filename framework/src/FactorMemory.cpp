@@ -7,6 +7,7 @@
 #endif
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 
@@ -18,7 +19,8 @@ namespace {
 constexpr std::size_t kMinBlock = std::size_t(4) << 20;
 constexpr std::size_t kDefaultCapacityMiB = 1024;
 
-// DEC_FACTOR_MEMORY_MB: how much freed factor memory may be kept, in MiB (0: none).
+// DEC_FACTOR_MEMORY_MB: how much freed factor memory may be kept, in MiB (0: none). A value that
+// is not a whole number of MiB is reported once and the default used.
 std::size_t capacityFromEnvironment()
 {
     const char* text = std::getenv("DEC_FACTOR_MEMORY_MB");
@@ -26,7 +28,11 @@ std::size_t capacityFromEnvironment()
     char* end = nullptr;
     errno = 0;
     const unsigned long long mib = std::strtoull(text, &end, 10);
-    if (errno != 0 || *end != '\0' || text[0] == '-' || mib > (std::size_t(-1) >> 20)) return kDefaultCapacityMiB << 20;
+    if (errno != 0 || *end != '\0' || text[0] < '0' || text[0] > '9' || mib > (std::size_t(-1) >> 20)) {
+        std::fprintf(stderr, "dec: DEC_FACTOR_MEMORY_MB=%s is not a whole number of MiB; keeping up to %zu MiB\n", text,
+                     kDefaultCapacityMiB);
+        return kDefaultCapacityMiB << 20;
+    }
     return static_cast<std::size_t>(mib) << 20;
 }
 
