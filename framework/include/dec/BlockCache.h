@@ -10,8 +10,8 @@
 // Blocks from minBlock bytes are tracked; smaller ones go straight to malloc. A request takes the
 // smallest kept block that holds it and is at most twice its size (plus minBlock), so that a
 // small request does not tie up a factor-sized block. On a miss, kept blocks too small for the
-// request are freed before a new one is allocated (the cache never adds a second copy of the
-// largest working set), and when malloc fails everything kept is freed and malloc tried again.
+// request are freed before a new one is allocated, so a working set that grows does not sit on
+// top of its own smaller copies; when malloc fails everything kept is freed and malloc tried again.
 // At most `capacity` bytes are kept, the oldest freed first. Thread-safe.
 
 #include <cstddef>
