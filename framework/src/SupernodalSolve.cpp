@@ -81,6 +81,10 @@ template <int Lanes> struct Pack {
     }
 };
 
+// The loops over a panel's columns are unrolled in full (W is a constant): left to GCC, the
+// triangles' loops kept their branches, and the sweeps took 8-12% longer at 1M faces and 20-30%
+// at 100k and 10k (bench/README.md).
+
 // Forward step for the panel at p (columns j .. j+W-1): solve its triangle in t, the supernode's
 // entries of the solution row by row of its pattern, then subtract its columns' multiples from
 // every row below (which the caller scatters to the rows' unknowns).
@@ -88,9 +92,11 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void forwardPa
 {
     using P = Pack<Lanes>;
     double y[W];
+#pragma GCC unroll 8
     for (int c = 0; c < W; ++c) {
         y[c] = t[j + c] * p[0];
         t[j + c] = y[c];
+#pragma GCC unroll 8
         for (int r = c + 1; r < W; ++r) t[j + r] -= p[r - c] * y[c];
         p += W - c;
     }
@@ -100,11 +106,13 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void forwardPa
     for (; i + kGroup <= nrows; i += kGroup, p += kGroup * W)
         for (int h = 0; h < kGroup; h += Lanes) {
             typename P::type s = P::load(t + i + h);
+#pragma GCC unroll 8
             for (int c = 0; c < W; ++c) s -= P::load(p + kGroup * c + h) * yy[c];
             P::store(t + i + h, s);
         }
     for (; i < nrows; ++i, p += W) {
         double s = t[i];
+#pragma GCC unroll 8
         for (int c = 0; c < W; ++c) s -= p[c] * y[c];
         t[i] = s;
     }
@@ -122,6 +130,7 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void backwardP
     for (int c = 0; c < W; ++c) dot[c] = 0.0;
     for (int i = nrows - 1; i >= firstLoose; --i) {
         const double* row = loose + static_cast<long>(i - firstLoose) * W;
+#pragma GCC unroll 8
         for (int c = 0; c < W; ++c) dot[c] += row[c] * t[i];
     }
     typename P::type acc[W];
@@ -135,10 +144,13 @@ template <int W, int Lanes> inline __attribute__((always_inline)) void backwardP
         }
     }
     for (int c = 0; c < W; ++c) dot[c] += P::sum(acc[c]);
+#pragma GCC unroll 8
     for (int c = W - 1; c >= 0; --c) {
         const double* column = p + triangleColumn(W, c);
         double v = t[j + c] - dot[c];
-        for (int r = c + 1; r < W; ++r) v -= column[r - c] * t[j + r];
+        // t[j + c + 1] was solved last: subtracting it last lets the other terms go first.
+#pragma GCC unroll 8
+        for (int r = W - 1; r > c; --r) v -= column[r - c] * t[j + r];
         t[j + c] = v * column[0];
     }
 }
