@@ -130,7 +130,7 @@ void BlockCache::setCapacity(std::size_t capacity)
 BlockCache::Statistics BlockCache::statistics() const
 {
     const std::lock_guard<std::mutex> hold(lock_);
-    return {keptBytes_, kept_.size(), reused_, fresh_};
+    return {keptBytes_, kept_.size(), reused_, fresh_, capacity_};
 }
 
 }  // namespace dec

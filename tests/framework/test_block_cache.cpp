@@ -166,6 +166,7 @@ TEST_CASE("reallocate keeps the contents, in place while the block holds them", 
 TEST_CASE("the cache keeps at most its capacity, freeing the oldest blocks first", "[linalg][memory]")
 {
     BlockCache cache(kMin, 25000);
+    CHECK(cache.statistics().capacity == 25000);
     void* a = cache.allocate(10000);
     void* b = cache.allocate(12000);
     void* c = cache.allocate(8000);
@@ -183,6 +184,7 @@ TEST_CASE("the cache keeps at most its capacity, freeing the oldest blocks first
     cache.release(again);
 
     cache.setCapacity(0);
+    CHECK(cache.statistics().capacity == 0);
     CHECK(cache.statistics().keptBytes == 0);
     void* d = cache.allocate(10000);
     cache.release(d);
@@ -237,15 +239,23 @@ TEST_CASE("a second factorization of the same size reuses the first one's memory
         first = factor.solve(b);
     }
     const BlockCache::Statistics afterFirst = factorMemory();
-    CHECK(afterFirst.keptBytes >= std::size_t(4) << 20);
     {
         SparseFactor<double> factor;
         factor.build(L, SparseFactor<double>::Kind::Cholesky, CholeskyBackend::Cholmod);
         second = factor.solve(b);
     }
     const BlockCache::Statistics afterSecond = factorMemory();
-    CHECK(afterSecond.fresh == afterFirst.fresh);
-    CHECK(afterSecond.reused > afterFirst.reused);
+    if (afterFirst.capacity >= std::size_t(64) << 20) {
+        CHECK(afterFirst.keptBytes >= std::size_t(4) << 20);
+        CHECK(afterSecond.fresh == afterFirst.fresh);
+        CHECK(afterSecond.reused > afterFirst.reused);
+    } else if (afterFirst.capacity == 0) {  // DEC_FACTOR_MEMORY_MB=0: nothing kept, every block fresh
+        CHECK(afterFirst.keptBytes == 0);
+        CHECK(afterSecond.fresh > afterFirst.fresh);
+        CHECK(afterSecond.reused == afterFirst.reused);
+    } else {
+        WARN("DEC_FACTOR_MEMORY_MB keeps " << (afterFirst.capacity >> 20) << " MiB: too little to check reuse here");
+    }
     CHECK((first.array() == second.array()).all());
     CHECK((L * first - b).norm() < 1e-8 * b.norm());
 

@@ -28,6 +28,7 @@ public:
         std::size_t keptBlocks = 0;
         long reused = 0;            // large requests served from a kept block
         long fresh = 0;             // large requests that went to malloc
+        std::size_t capacity = 0;   // how much may be kept
     };
 
     BlockCache(std::size_t minBlock, std::size_t capacity) : minBlock_(minBlock > 0 ? minBlock : 1), capacity_(capacity) {}
