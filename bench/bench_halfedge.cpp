@@ -13,7 +13,9 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <malloc.h>
 #include <stdexcept>
 #include <unistd.h>
 #include <unordered_map>
@@ -73,31 +75,45 @@ int run(const Options& options)
         const std::vector<Vector3> positions = generated.position.raw();
         const std::vector<std::array<int, 3>> tris = triangleList(generated);
 
-        const Timing builder = measure([&] {
-            Mesh m;
-            MeshBuilder::build(m, positions, tris);
-            keep(m.nEdges());
-        }, options.warmup, repetitionsFor(options, 5e-5 * F));
-        report.result("halfedge.build", F, builder);
-
-        const Timing map = measure([&] {
-            MapHalfedges m;
-            buildWithMap(tris, static_cast<int>(positions.size()), m);
-            keep(m.twin[7]);
-        }, options.warmup, repetitionsFor(options, 4e-4 * F));
-        report.result("halfedge.map_baseline", F, map);
-
         const std::string path = "/tmp/dec-bench-" + std::to_string(getpid()) + "-" + size + ".obj";
         writeOBJ(generated, path);
-        const Timing tiny = measure([&] {
-            tinyobj::attrib_t attrib;
-            std::vector<tinyobj::shape_t> shapes;
-            std::vector<tinyobj::material_t> materials;
-            std::string warn, err;
-            if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str()))
-                throw std::runtime_error("tinyobjloader: " + err);
-            keep(static_cast<double>(attrib.vertices.size()));
-        }, options.warmup, repetitionsFor(options, 1e-3 * F));
+        // The three run in turns, so that their ratios are not a drift of the machine, and each
+        // from a heap handed back to the kernel (malloc_trim): otherwise a step would run in the
+        // memory the step before it freed, without its page faults, depending on the order. The
+        // builder is handed its own copy of the positions, made before the clock starts (as
+        // readOBJ hands over the positions it parsed): what is timed is the construction, which
+        // the baseline does without positions.
+        std::vector<Vector3> positionsToMove;
+        const std::vector<std::function<void()>> steps{
+            [&] {
+                Mesh m;
+                MeshBuilder::build(m, std::move(positionsToMove), tris);
+                keep(m.nEdges());
+            },
+            [&] {
+                MapHalfedges m;
+                buildWithMap(tris, static_cast<int>(positions.size()), m);
+                keep(m.twin[7]);
+            },
+            [&] {
+                tinyobj::attrib_t attrib;
+                std::vector<tinyobj::shape_t> shapes;
+                std::vector<tinyobj::material_t> materials;
+                std::string warn, err;
+                if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str()))
+                    throw std::runtime_error("tinyobjloader: " + err);
+                keep(static_cast<double>(attrib.vertices.size()));
+            }};
+        const std::vector<Timing> timings = measureInterleaved(steps, options.warmup, repetitionsFor(options, 4e-4 * F),
+                                                               [&] {
+                                                                   positionsToMove = positions;
+                                                                   malloc_trim(0);
+                                                               });
+        const Timing& builder = timings[0];
+        const Timing& map = timings[1];
+        const Timing& tiny = timings[2];
+        report.result("halfedge.build", F, builder);
+        report.result("halfedge.map_baseline", F, map);
         report.result("obj.parse_tinyobjloader", F, tiny);
         report.result("obj.read", F, measure([&] { keep(readOBJ(path).mesh.nEdges()); }, options.warmup,
                                              repetitionsFor(options, 1e-3 * F)));

@@ -513,7 +513,7 @@ ReadResult readOBJText(const std::string& text, const std::string& path, const R
         return 0;
     };
     try {
-        MeshBuilder::build(result.mesh, scan.positions, triangles, &problems, &vertexMap);
+        MeshBuilder::build(result.mesh, std::move(scan.positions), triangles, &problems, &vertexMap);
     } catch (const MeshError& e) {
         if (!e.hasProblem()) throw;
         MeshProblem problem = e.problem();
