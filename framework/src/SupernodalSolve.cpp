@@ -82,7 +82,7 @@ template <int Lanes> struct Pack {
 };
 
 // The loops over a panel's columns are unrolled in full (W is a constant): left to GCC, the
-// triangles' loops kept their branches, and the sweeps took 8-12% longer at 1M faces and 20-30%
+// triangles' loops kept their branches, and the sweeps took 5-11% longer at 1M faces and 25-45%
 // at 100k and 10k (bench/README.md).
 
 // Forward step for the panel at p (columns j .. j+W-1): solve its triangle in t, the supernode's
